@@ -1,0 +1,1 @@
+//! The C preprocessor that RSL shaders are written for.

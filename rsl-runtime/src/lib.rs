@@ -1,0 +1,15 @@
+//! What code generated from RSL calls at run time.
+//!
+//! Conventions shared by every module:
+//! - Floats are `f32`, as in RSL renderers.
+//! - Colors, points, vectors and normals are [`glam::Vec3`].
+//! - An RSL matrix `M` (row-major, points as row vectors: `p' = p * M`) is stored as the
+//!   `glam::Mat4` whose *columns* are `M`'s rows, i.e. as `M` transposed. Then glam's
+//!   column-vector products compute RSL's row-vector products: `G * p = (p * M)^T`, and the RSL
+//!   product `M1 * M2` is `G2 * G1`. [`ops::matrix`] has the conversions; nothing else should
+//!   index a matrix by hand.
+//! - Every function in [`ops`] is total: bad input gives a defined value, never a panic.
+
+pub use glam;
+
+pub mod ops;
