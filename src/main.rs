@@ -1,1 +1,7 @@
-fn main() {}
+//! `rslc`: the RSL compiler's command-line tool.
+
+mod cli;
+
+fn main() -> std::process::ExitCode {
+    cli::main()
+}

@@ -7,6 +7,7 @@
 //! reported an error.
 
 pub mod diag;
+pub mod driver;
 pub mod preprocess;
 pub mod source;
 pub mod syntax;

@@ -1,0 +1,52 @@
+//! `rslc check FILE...`
+
+use std::path::PathBuf;
+
+use rsl::frontend::driver;
+use rsl::frontend::preprocess::FsLoader;
+
+use super::common::{print_diagnostics, print_plain_error, PreprocessorFlags};
+use super::EXIT_ERRORS;
+
+#[derive(clap::Args)]
+pub(crate) struct Args {
+    #[command(flatten)]
+    pp: PreprocessorFlags,
+    /// The shader files to check.
+    #[arg(required = true, value_name = "FILE")]
+    files: Vec<PathBuf>,
+}
+
+pub(crate) fn run(args: Args) -> u8 {
+    let opts = args.pp.options();
+    let (mut failed, mut errors, mut warnings) = (0usize, 0usize, 0usize);
+    for path in &args.files {
+        match driver::parse_file(path, &opts, &mut FsLoader) {
+            Ok(parsed) => {
+                print_diagnostics(&parsed.files, &parsed.diags);
+                errors += parsed.diags.error_count();
+                warnings += parsed.diags.warning_count();
+                if parsed.has_errors() {
+                    failed += 1;
+                }
+            }
+            Err(e) => {
+                print_plain_error(&e.to_string());
+                errors += 1;
+                failed += 1;
+            }
+        }
+    }
+    let n = args.files.len();
+    eprintln!(
+        "checked {n} file{}: {errors} error{}, {warnings} warning{}",
+        plural(n),
+        plural(errors),
+        plural(warnings)
+    );
+    if failed > 0 { EXIT_ERRORS } else { 0 }
+}
+
+fn plural(n: usize) -> &'static str {
+    if n == 1 { "" } else { "s" }
+}

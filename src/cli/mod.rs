@@ -1,0 +1,42 @@
+//! The `rslc` subcommands. Exit status: 0 ok, 1 a shader has errors, 2 bad usage.
+
+mod check;
+mod common;
+mod parse;
+mod preprocess;
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+#[derive(Parser)]
+#[command(name = "rslc", version, about = "RenderMan Shading Language to Rust compiler")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Preprocess and parse every file and report all diagnostics.
+    Check(check::Args),
+    /// Print the syntax tree of a file in a readable, stable form.
+    Parse(parse::Args),
+    /// Print the preprocessed text of a file, with `#line` markers (like `cpp`).
+    Preprocess(preprocess::Args),
+}
+
+/// Exit status for a shader with errors.
+pub(crate) const EXIT_ERRORS: u8 = 1;
+/// Exit status for bad usage (clap uses it too).
+pub(crate) const EXIT_USAGE: u8 = 2;
+
+pub fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let status = rsl::frontend::driver::on_compiler_stack(move || match cli.command {
+        Command::Check(args) => check::run(args),
+        Command::Parse(args) => parse::run(args),
+        Command::Preprocess(args) => preprocess::run(args),
+    });
+    ExitCode::from(status)
+}
