@@ -12,4 +12,6 @@
 
 pub use glam;
 
+pub mod derivatives;
+pub mod grid;
 pub mod ops;
