@@ -1,6 +1,6 @@
 //! Front-end speed: preprocess + parse of a 2,000-line shader (goal: under 20 ms).
 
-use criterion::{criterion_group, criterion_main, Criterion};
+use criterion::{Criterion, criterion_group, criterion_main};
 use rsl::frontend::{driver, preprocess};
 
 #[path = "support/synth.rs"]

@@ -4,7 +4,7 @@
 
 use std::path::{Path, PathBuf};
 
-use rsl::frontend::diag::{render_all, RenderStyle, Severity};
+use rsl::frontend::diag::{RenderStyle, Severity, render_all};
 use rsl::frontend::driver::{self, Parsed};
 use rsl::frontend::preprocess::{FsLoader, Options};
 use rsl::frontend::syntax;
@@ -63,10 +63,18 @@ fn printing_and_reparsing_gives_the_same_tree() {
         let unit = p.unit.expect("parsed");
         let printed = syntax::print_rsl(&unit);
         let again = driver::parse_text("printed.sl", printed.clone(), &options(), &mut FsLoader);
-        assert!(!again.has_errors(), "{}: printed form does not parse:\n{}\n{printed}",
-            path.display(), errors_text(&again));
-        assert_eq!(syntax::dump(&unit), syntax::dump(again.unit.as_ref().unwrap()),
-            "{}: round trip changed the tree", path.display());
+        assert!(
+            !again.has_errors(),
+            "{}: printed form does not parse:\n{}\n{printed}",
+            path.display(),
+            errors_text(&again)
+        );
+        assert_eq!(
+            syntax::dump(&unit),
+            syntax::dump(again.unit.as_ref().unwrap()),
+            "{}: round trip changed the tree",
+            path.display()
+        );
     }
 }
 
@@ -99,8 +107,13 @@ fn every_bad_input_fails_at_the_expected_place() {
         let file = p.files.get(first.primary.span.file);
         let (line, col) = file.line_col(first.primary.span.lo);
         let expected = expectation(&path);
-        assert_eq!((line, col), expected, "{}: first error at the wrong place:\n{}",
-            path.display(), errors_text(&p));
+        assert_eq!(
+            (line, col),
+            expected,
+            "{}: first error at the wrong place:\n{}",
+            path.display(),
+            errors_text(&p)
+        );
         let name = path.file_name().unwrap().to_string_lossy();
         snapshot.push_str(&format!("==> {name}\n"));
         let rich = render_all(&p.files, p.diags.iter(), RenderStyle::Rich);

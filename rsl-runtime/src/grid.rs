@@ -63,6 +63,13 @@ pub struct Grid {
     pub os: Triples,
     pub ci: Triples,
     pub oi: Triples,
+    /// In light shaders: the points being illuminated.
+    pub ps: Triples,
+    /// In light shaders: the direction from the light toward each point being lit.
+    pub l: Triples,
+    /// In light shaders: the light's colour and opacity (results).
+    pub cl: Triples,
+    pub ol: Triples,
     pub s: Vec<f32>,
     pub t: Vec<f32>,
     pub u: Vec<f32>,
@@ -97,7 +104,9 @@ impl Grid {
         let n = nu * nv;
         let step = |count: usize| if count > 1 { 1.0 / (count - 1) as f32 } else { 1.0 };
         let (du, dv) = (step(nu), step(nv));
-        let coord = |idx: usize, count: usize| if count > 1 { idx as f32 / (count - 1) as f32 } else { 0.0 };
+        let coord = |idx: usize, count: usize| {
+            if count > 1 { idx as f32 / (count - 1) as f32 } else { 0.0 }
+        };
         let u: Vec<f32> = (0..n).map(|k| coord(k % nu, nu)).collect();
         let v: Vec<f32> = (0..n).map(|k| coord(k / nu, nv)).collect();
         let p = Triples::from_fn(n, |k| Vec3::new(u[k], v[k], 1.0));
@@ -106,6 +115,7 @@ impl Grid {
             nu,
             nv,
             i: p.clone(),
+            ps: p.clone(),
             p,
             n: Triples::splat(n, normal),
             ng: Triples::splat(n, normal),
@@ -116,6 +126,9 @@ impl Grid {
             os: Triples::splat(n, Vec3::ONE),
             ci: Triples::splat(n, Vec3::ZERO),
             oi: Triples::splat(n, Vec3::ZERO),
+            l: Triples::splat(n, Vec3::ZERO),
+            cl: Triples::splat(n, Vec3::ZERO),
+            ol: Triples::splat(n, Vec3::ZERO),
             s: u.clone(),
             t: v.clone(),
             u,

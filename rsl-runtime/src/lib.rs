@@ -12,6 +12,12 @@
 
 pub use glam;
 
+pub mod context;
 pub mod derivatives;
 pub mod grid;
+pub mod info;
+pub mod light;
 pub mod ops;
+pub mod services;
+pub mod shader;
+pub mod value;

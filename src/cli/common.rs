@@ -42,10 +42,7 @@ impl PreprocessorFlags {
 pub(crate) fn print_diagnostics(files: &SourceFiles, diags: &Diagnostics) {
     let mut text = diag::render_all(files, diags.iter(), RenderStyle::Rich);
     if diags.suppressed_errors() > 0 {
-        text.push_str(&format!(
-            "error: {} more errors not shown\n",
-            diags.suppressed_errors()
-        ));
+        text.push_str(&format!("error: {} more errors not shown\n", diags.suppressed_errors()));
     }
     let _ = std::io::stderr().write_all(text.as_bytes());
 }

@@ -6,8 +6,8 @@ use rsl::frontend::driver;
 use rsl::frontend::preprocess::FsLoader;
 use rsl::frontend::syntax;
 
-use super::common::{print_diagnostics, print_plain_error, PreprocessorFlags};
 use super::EXIT_ERRORS;
+use super::common::{PreprocessorFlags, print_diagnostics, print_plain_error};
 
 #[derive(clap::Args)]
 pub(crate) struct Args {

@@ -41,10 +41,7 @@ impl Diagnostic {
         Diagnostic {
             severity,
             message: message.into(),
-            primary: Label {
-                span,
-                message: String::new(),
-            },
+            primary: Label { span, message: String::new() },
             labels: Vec::new(),
             notes: Vec::new(),
         }
@@ -65,10 +62,7 @@ impl Diagnostic {
     }
 
     pub fn with_label(mut self, span: FileSpan, message: impl Into<String>) -> Diagnostic {
-        self.labels.push(Label {
-            span,
-            message: message.into(),
-        });
+        self.labels.push(Label { span, message: message.into() });
         self
     }
 
@@ -116,10 +110,7 @@ impl Diagnostics {
     }
 
     pub fn warning_count(&self) -> usize {
-        self.list
-            .iter()
-            .filter(|d| d.severity == Severity::Warning)
-            .count()
+        self.list.iter().filter(|d| d.severity == Severity::Warning).count()
     }
 
     pub fn iter(&self) -> impl Iterator<Item = &Diagnostic> {
@@ -145,7 +136,6 @@ impl Diagnostics {
 
     /// Sorts by file and position, keeping the order of diagnostics at the same place.
     pub fn sort(&mut self) {
-        self.list
-            .sort_by_key(|d| (d.primary.span.file, d.primary.span.lo));
+        self.list.sort_by_key(|d| (d.primary.span.file, d.primary.span.lo));
     }
 }

@@ -46,10 +46,7 @@ impl<'a> Files<'a> for SourceFiles {
         self.check(id)?;
         let f = self.get(id);
         if line_index >= f.line_count() {
-            return Err(FilesError::LineTooLarge {
-                given: line_index,
-                max: f.line_count() - 1,
-            });
+            return Err(FilesError::LineTooLarge { given: line_index, max: f.line_count() - 1 });
         }
         let start = f.line_start(line_index) as usize;
         let end = if line_index + 1 < f.line_count() {
@@ -63,11 +60,7 @@ impl<'a> Files<'a> for SourceFiles {
 
 impl SourceFiles {
     fn check(&self, id: FileId) -> Result<(), FilesError> {
-        if (id.0 as usize) < self.len() {
-            Ok(())
-        } else {
-            Err(FilesError::FileMissing)
-        }
+        if (id.0 as usize) < self.len() { Ok(()) } else { Err(FilesError::FileMissing) }
     }
 }
 
@@ -146,22 +139,12 @@ mod tests {
     #[test]
     fn rich_rendering_names_file_line_column_and_shows_a_caret() {
         let mut files = SourceFiles::new();
-        let f = files.add(
-            "a.sl",
-            "a.sl",
-            "surface s()\n{\n    Ci = 1\n}\n".to_string(),
-        );
+        let f = files.add("a.sl", "a.sl", "surface s()\n{\n    Ci = 1\n}\n".to_string());
         // The caret sits just after `1` on line 3 (column 11).
-        let d = Diagnostic::error(
-            "expected ';' after this statement",
-            FileSpan::new(f, 24, 24),
-        )
-        .with_label_message("add ';' here");
+        let d = Diagnostic::error("expected ';' after this statement", FileSpan::new(f, 24, 24))
+            .with_label_message("add ';' here");
         let text = render(&files, &d, RenderStyle::Rich);
-        assert!(
-            text.starts_with("error: expected ';' after this statement\n"),
-            "{text}"
-        );
+        assert!(text.starts_with("error: expected ';' after this statement\n"), "{text}");
         assert!(text.contains("--> a.sl:3:11"), "{text}");
         assert!(text.contains("3 |     Ci = 1"), "{text}");
         assert!(text.contains("^ add ';' here"), "{text}");

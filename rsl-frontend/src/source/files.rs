@@ -27,10 +27,7 @@ impl SourceFile {
 
     /// Byte offset where the 0-based line starts.
     pub fn line_start(&self, line: usize) -> u32 {
-        self.line_starts
-            .get(line)
-            .copied()
-            .unwrap_or(self.text.len() as u32)
+        self.line_starts.get(line).copied().unwrap_or(self.text.len() as u32)
     }
 
     pub fn line_count(&self) -> usize {
@@ -76,12 +73,7 @@ impl SourceFiles {
             }
         }
         let id = FileId(self.files.len() as u32);
-        self.files.push(SourceFile {
-            path: path.into(),
-            name: name.into(),
-            text,
-            line_starts,
-        });
+        self.files.push(SourceFile { path: path.into(), name: name.into(), text, line_starts });
         id
     }
 
@@ -90,17 +82,11 @@ impl SourceFiles {
     }
 
     pub fn find(&self, path: &Path) -> Option<FileId> {
-        self.files
-            .iter()
-            .position(|f| f.path == path)
-            .map(|i| FileId(i as u32))
+        self.files.iter().position(|f| f.path == path).map(|i| FileId(i as u32))
     }
 
     pub fn iter(&self) -> impl Iterator<Item = (FileId, &SourceFile)> {
-        self.files
-            .iter()
-            .enumerate()
-            .map(|(i, f)| (FileId(i as u32), f))
+        self.files.iter().enumerate().map(|(i, f)| (FileId(i as u32), f))
     }
 
     pub fn len(&self) -> usize {

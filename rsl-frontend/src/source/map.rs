@@ -43,11 +43,7 @@ pub struct SourceMap {
 
 impl SourceMap {
     pub fn new(root: FileId) -> SourceMap {
-        SourceMap {
-            segments: Vec::new(),
-            expansions: Vec::new(),
-            root: Some(root),
-        }
+        SourceMap { segments: Vec::new(), expansions: Vec::new(), root: Some(root) }
     }
 
     /// A map for text that was not preprocessed: the whole text is `file`, byte for byte.
@@ -72,11 +68,7 @@ impl SourceMap {
                 }
             }
         }
-        self.segments.push(Segment {
-            out,
-            len,
-            origin: SegmentOrigin::File { file, src },
-        });
+        self.segments.push(Segment { out, len, origin: SegmentOrigin::File { file, src } });
     }
 
     /// Registers a macro expansion; its index is used with [`SourceMap::push_expansion`].
@@ -96,11 +88,7 @@ impl SourceMap {
                 return;
             }
         }
-        self.segments.push(Segment {
-            out,
-            len,
-            origin: SegmentOrigin::Expansion(index),
-        });
+        self.segments.push(Segment { out, len, origin: SegmentOrigin::Expansion(index) });
     }
 
     pub fn segments(&self) -> &[Segment] {
@@ -127,11 +115,7 @@ impl SourceMap {
         let inside = pos < seg.out + seg.len || (as_end && pos == seg.out + seg.len);
         match seg.origin {
             SegmentOrigin::File { file, src } => {
-                let off = if inside {
-                    src + (pos - seg.out)
-                } else {
-                    src + seg.len
-                };
+                let off = if inside { src + (pos - seg.out) } else { src + seg.len };
                 Some(FileSpan::new(file, off, off))
             }
             SegmentOrigin::Expansion(e) => Some(self.expansions[e as usize].call),
@@ -186,10 +170,7 @@ mod tests {
         let map = SourceMap::identity(FileId(0), 10);
         assert_eq!(map.resolve(Span::new(3, 7)), FileSpan::new(FileId(0), 3, 7));
         // The end of the text maps to the end of the file.
-        assert_eq!(
-            map.resolve(Span::new(10, 10)),
-            FileSpan::new(FileId(0), 10, 10)
-        );
+        assert_eq!(map.resolve(Span::new(10, 10)), FileSpan::new(FileId(0), 10, 10));
     }
 
     #[test]
@@ -200,19 +181,10 @@ mod tests {
         assert_eq!(map.segments().len(), 1);
         // output 10..12 is inserted text (not covered), then 12.. copies file 1.
         map.push_file(12, 4, FileId(1), 100);
-        assert_eq!(
-            map.resolve(Span::new(11, 11)),
-            FileSpan::new(FileId(0), 10, 10)
-        );
-        assert_eq!(
-            map.resolve(Span::new(13, 15)),
-            FileSpan::new(FileId(1), 101, 103)
-        );
+        assert_eq!(map.resolve(Span::new(11, 11)), FileSpan::new(FileId(0), 10, 10));
+        assert_eq!(map.resolve(Span::new(13, 15)), FileSpan::new(FileId(1), 101, 103));
         // Crossing from file 0 into file 1 is cut at the end of file 0's piece.
-        assert_eq!(
-            map.resolve(Span::new(8, 14)),
-            FileSpan::new(FileId(0), 8, 10)
-        );
+        assert_eq!(map.resolve(Span::new(8, 14)), FileSpan::new(FileId(0), 8, 10));
     }
 
     #[test]
@@ -230,9 +202,6 @@ mod tests {
         assert_eq!(map.resolve(Span::new(5, 6)), call);
         assert_eq!(map.expansion_at(5).map(|e| e.name.as_str()), Some("TWO"));
         assert_eq!(map.expansion_at(7), None);
-        assert_eq!(
-            map.resolve(Span::new(0, 9)),
-            FileSpan::new(FileId(0), 0, 11)
-        );
+        assert_eq!(map.resolve(Span::new(0, 9)), FileSpan::new(FileId(0), 0, 11));
     }
 }

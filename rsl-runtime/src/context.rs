@@ -1,0 +1,127 @@
+//! The per-grid shading context: the host's services, the lights bound to the surface, the
+//! "shader" space of the running shader, the light cache, and run-time warnings (each one
+//! printed once).
+
+use std::collections::HashSet;
+use std::sync::{Arc, Mutex, OnceLock};
+
+use glam::{Mat4, Vec3};
+
+use crate::grid::{Grid, Triples};
+use crate::light::{self, LightCache, LightInstance, LightSample};
+use crate::services::{DefaultServices, Services};
+use crate::value::Value;
+
+/// Remembers which warnings were printed, so each problem at each place is reported once.
+#[derive(Default)]
+pub struct WarnOnce {
+    seen: Mutex<HashSet<String>>,
+}
+
+impl WarnOnce {
+    /// `true` the first time `key` is seen.
+    pub fn first(&self, key: &str) -> bool {
+        let mut seen = self.seen.lock().unwrap_or_else(|p| p.into_inner());
+        if seen.contains(key) {
+            false
+        } else {
+            seen.insert(key.to_string());
+            true
+        }
+    }
+
+    /// The registry shared by every context that is not given its own.
+    pub fn global() -> &'static WarnOnce {
+        static GLOBAL: OnceLock<WarnOnce> = OnceLock::new();
+        GLOBAL.get_or_init(WarnOnce::default)
+    }
+}
+
+/// Everything a shader needs from outside its grid while it runs.
+pub struct ShadeCtx<'a> {
+    pub services: &'a dyn Services,
+    pub lights: &'a [LightInstance],
+    /// The "shader" space of the shader now running: the matrix from it to current space.
+    pub shader_space: Mat4,
+    warnings: &'a WarnOnce,
+    cache: LightCache,
+}
+
+impl<'a> ShadeCtx<'a> {
+    pub fn new(services: &'a dyn Services, lights: &'a [LightInstance]) -> ShadeCtx<'a> {
+        ShadeCtx {
+            services,
+            lights,
+            shader_space: Mat4::IDENTITY,
+            warnings: WarnOnce::global(),
+            cache: LightCache::default(),
+        }
+    }
+
+    /// A context with the default services and no lights.
+    pub fn standalone() -> ShadeCtx<'static> {
+        static SERVICES: DefaultServices = DefaultServices;
+        ShadeCtx::new(&SERVICES, &[])
+    }
+
+    /// Uses `warnings` instead of the process-wide registry (tests, hosts that reset per frame).
+    pub fn with_warnings(mut self, warnings: &'a WarnOnce) -> ShadeCtx<'a> {
+        self.warnings = warnings;
+        self
+    }
+
+    /// Reports a run-time problem once per `site` (e.g. "plastic.sl:12:9: division by zero").
+    pub fn warn_once(&self, site: &str, message: impl FnOnce() -> String) {
+        if self.warnings.first(site) {
+            self.services.warn(&format!("{site}: {}", message()));
+        }
+    }
+
+    /// The matrix from space `name` to current space; an unknown name warns once and gives the
+    /// identity.
+    pub fn space_to_current(&self, name: &str, site: &str) -> Mat4 {
+        if name == "shader" {
+            return self.shader_space;
+        }
+        match self.services.space_to_current(name) {
+            Some(m) => m,
+            None => {
+                self.warn_once(&format!("{site}: space {name}"), || {
+                    format!("unknown coordinate system \"{name}\"; using the identity")
+                });
+                Mat4::IDENTITY
+            }
+        }
+    }
+
+    /// The lights evaluated at `ps` (with `overrides` sent to them), cached for this grid.
+    pub fn light_samples(
+        &mut self,
+        surface: &Grid,
+        ps: &Triples,
+        overrides: &[(String, Value)],
+    ) -> Arc<Vec<LightSample>> {
+        if let Some(hit) = self.cache.find(ps, overrides) {
+            return hit;
+        }
+        let lights = self.lights;
+        let samples = Arc::new(light::evaluate_lights(lights, surface, ps, overrides, self));
+        self.cache.insert(ps.clone(), overrides.to_vec(), samples.clone());
+        samples
+    }
+
+    /// Forgets cached light results (`"lightcache", "refresh"`, or a new grid).
+    pub fn refresh_lights(&mut self) {
+        self.cache.clear();
+    }
+
+    /// The categories of light `index`.
+    pub fn light_categories(&self, index: usize) -> &[String] {
+        &self.lights[index].categories
+    }
+
+    /// `ambient()` at point `k`: the sum of Cl over the ambient lights.
+    pub fn ambient_at(samples: &[LightSample], k: usize) -> Vec3 {
+        samples.iter().filter(|s| s.is_ambient()).map(|s| s.cl.get(k)).sum()
+    }
+}

@@ -1,0 +1,219 @@
+//! Lights as surfaces see them: light shader instances, their evaluation over the grid of the
+//! surface being lit, the per-grid cache of their results, and light categories.
+
+use std::sync::Arc;
+
+use glam::{Mat4, Vec3};
+
+use crate::context::ShadeCtx;
+use crate::grid::{Grid, Triples};
+use crate::shader::Shader;
+use crate::value::Value;
+
+/// A compiled light source shader.
+pub trait LightShader: Shader {
+    /// Runs the light over `g`, whose `ps` holds the points being lit (and `p` the light's own
+    /// position, the origin of its shader space). Fills `g.cl`, `g.ol` and `g.l` (pointing from
+    /// the light toward each point) and returns where the light shines.
+    fn light(&self, g: &mut Grid, ctx: &mut ShadeCtx) -> Emission;
+
+    /// A copy with some parameters replaced, for `illuminance(..., "send:light:NAME", value)`.
+    fn with_params(&self, overrides: &[(String, Value)]) -> Box<dyn LightShader>;
+}
+
+/// Where a light evaluation shines.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Emission {
+    /// The light ran no `illuminate` or `solar`: an ambient light, seen only by `ambient()`.
+    Ambient,
+    /// Per point: whether the point receives light (inside the cone of `illuminate`/`solar`).
+    Lit(Vec<bool>),
+}
+
+/// One light in the scene, as the host binds it to a surface.
+#[derive(Clone)]
+pub struct LightInstance {
+    pub shader: Arc<dyn LightShader>,
+    /// The light's "shader" space: the matrix from it to current space.
+    pub shader_space: Mat4,
+    /// The categories of the light (its `__category` parameter, split at commas).
+    pub categories: Vec<String>,
+}
+
+impl LightInstance {
+    pub fn new(shader: Arc<dyn LightShader>, shader_space: Mat4) -> LightInstance {
+        let categories = match shader.get_param("__category") {
+            Some(Value::String(s)) => split_categories(&s),
+            _ => Vec::new(),
+        };
+        LightInstance { shader, shader_space, categories }
+    }
+}
+
+/// `"a, b,c"` -> `["a", "b", "c"]`.
+pub fn split_categories(list: &str) -> Vec<String> {
+    list.split(',').map(str::trim).filter(|s| !s.is_empty()).map(String::from).collect()
+}
+
+/// What one light gave over the grid, from the surface's side.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LightSample {
+    /// Index of the light in the context's light list.
+    pub light: usize,
+    pub cl: Triples,
+    pub ol: Triples,
+    /// From the surface point toward the light (the negation of the light's own `L`).
+    pub l: Triples,
+    pub emission: Emission,
+    /// The light's parameters after it ran, for `light:NAME` message passing.
+    pub outputs: Vec<(String, Value)>,
+}
+
+impl LightSample {
+    pub fn is_ambient(&self) -> bool {
+        self.emission == Emission::Ambient
+    }
+
+    /// Whether point `k` receives light from this sample.
+    #[inline]
+    pub fn lit(&self, k: usize) -> bool {
+        match &self.emission {
+            Emission::Ambient => false,
+            Emission::Lit(m) => m[k],
+        }
+    }
+}
+
+/// Does a light with `categories` match the category expression `filter`?
+///
+/// The expression is terms separated by `|` (or) and `&` (and, binding tighter); a term `name`
+/// matches a light that has the category, `-name` one that does not. An empty expression
+/// matches every light. Spaces around terms are ignored.
+pub fn category_matches(filter: &str, categories: &[String]) -> bool {
+    let filter = filter.trim();
+    if filter.is_empty() {
+        return true;
+    }
+    filter.split('|').any(|conj| {
+        conj.split('&').all(|term| {
+            let term = term.trim();
+            match term.strip_prefix('-') {
+                Some(name) => !categories.iter().any(|c| c == name.trim()),
+                None if term.is_empty() => true,
+                None => categories.iter().any(|c| c == term),
+            }
+        })
+    })
+}
+
+/// Light results cached for one grid: the lights are evaluated once per set of shaded points
+/// and parameter overrides, however many `illuminance` loops and `diffuse()` calls ask.
+#[derive(Default)]
+pub struct LightCache {
+    entries: Vec<CacheEntry>,
+}
+
+struct CacheEntry {
+    ps: Triples,
+    overrides: Vec<(String, Value)>,
+    samples: Arc<Vec<LightSample>>,
+}
+
+impl LightCache {
+    pub fn clear(&mut self) {
+        self.entries.clear();
+    }
+
+    pub(crate) fn find(
+        &self,
+        ps: &Triples,
+        overrides: &[(String, Value)],
+    ) -> Option<Arc<Vec<LightSample>>> {
+        self.entries
+            .iter()
+            .find(|e| e.overrides == overrides && &e.ps == ps)
+            .map(|e| e.samples.clone())
+    }
+
+    pub(crate) fn insert(
+        &mut self,
+        ps: Triples,
+        overrides: Vec<(String, Value)>,
+        samples: Arc<Vec<LightSample>>,
+    ) {
+        self.entries.push(CacheEntry { ps, overrides, samples });
+    }
+}
+
+/// Runs every light of `lights` over the points `ps` (taken from `surface`), returning one
+/// sample per light in order.
+pub(crate) fn evaluate_lights(
+    lights: &[LightInstance],
+    surface: &Grid,
+    ps: &Triples,
+    overrides: &[(String, Value)],
+    ctx: &mut ShadeCtx,
+) -> Vec<LightSample> {
+    let mut out = Vec::with_capacity(lights.len());
+    for (index, inst) in lights.iter().enumerate() {
+        let mut g = light_grid(surface, ps, inst.shader_space);
+        let saved_space = ctx.shader_space;
+        ctx.shader_space = inst.shader_space;
+        let (emission, outputs) = if overrides.is_empty() {
+            let e = inst.shader.light(&mut g, ctx);
+            (e, inst.shader.outputs())
+        } else {
+            let shader = inst.shader.with_params(overrides);
+            let e = shader.light(&mut g, ctx);
+            (e, shader.outputs())
+        };
+        ctx.shader_space = saved_space;
+        let n = g.len();
+        let l = Triples::from_fn(n, |k| -g.l.get(k));
+        out.push(LightSample { light: index, cl: g.cl, ol: g.ol, l, emission, outputs });
+    }
+    out
+}
+
+/// The grid a light runs on: the surface's grid, with Ps = the shaded points, P = the light's
+/// position (the origin of its shader space), and Cl = Ol = L = 0 to start.
+fn light_grid(surface: &Grid, ps: &Triples, shader_space: Mat4) -> Grid {
+    let n = surface.len();
+    let mut g = surface.clone();
+    let origin = shader_space.project_point3(Vec3::ZERO);
+    g.ps = ps.clone();
+    g.p = Triples::splat(n, origin);
+    g.cl = Triples::splat(n, Vec3::ZERO);
+    g.ol = Triples::splat(n, Vec3::ZERO);
+    g.l = Triples::splat(n, Vec3::ZERO);
+    g
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn cats(list: &str) -> Vec<String> {
+        split_categories(list)
+    }
+
+    #[test]
+    fn category_expressions() {
+        let spec = cats("specular, key");
+        let crowd = cats("specular,crowd");
+        assert!(category_matches("", &spec));
+        assert!(category_matches("specular", &spec));
+        assert!(!category_matches("diffuse", &spec));
+        assert!(category_matches("-crowd", &spec));
+        assert!(!category_matches("-crowd", &crowd));
+        // The seed's example: in "specular" but not in "crowd".
+        assert!(category_matches("specular&-crowd", &spec));
+        assert!(!category_matches("specular&-crowd", &crowd));
+        assert!(category_matches("diffuse|key", &spec));
+        assert!(!category_matches("diffuse|fill", &spec));
+        // `&` binds tighter than `|`.
+        assert!(category_matches("diffuse&key|specular", &spec));
+        assert!(!category_matches("diffuse&key|fill", &spec));
+        assert!(category_matches("-anything", &[]));
+    }
+}
