@@ -10,10 +10,14 @@
 //!   index a matrix by hand.
 //! - Every function in [`ops`] is total: bad input gives a defined value, never a panic.
 
+// Lane loops index several arrays with the same lane number; iterator chains would hide that.
+#![allow(clippy::needless_range_loop)]
+
 pub use glam;
 
 pub mod context;
 pub mod derivatives;
+pub mod gang;
 pub mod grid;
 pub mod info;
 pub mod light;
