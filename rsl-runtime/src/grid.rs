@@ -3,6 +3,8 @@
 
 use glam::Vec3;
 
+use crate::value::Value;
+
 /// A varying triple (color, point, vector or normal) over the grid: three component arrays.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Triples {
@@ -83,6 +85,9 @@ pub struct Grid {
     /// Imager coverage (uniform).
     pub alpha: f32,
     pub ncomps: f32,
+    /// The shader's `output` parameters after it ran, by name (shaders are immutable while
+    /// shading, so what they compute for a grid is kept with the grid).
+    pub outputs: Vec<(String, Value)>,
 }
 
 impl Grid {
@@ -140,6 +145,7 @@ impl Grid {
             dtime: 0.0,
             alpha: 1.0,
             ncomps: 3.0,
+            outputs: Vec::new(),
         }
     }
 }

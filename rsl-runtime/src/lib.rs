@@ -22,6 +22,7 @@ pub mod grid;
 pub mod info;
 pub mod light;
 pub mod ops;
+pub mod registry;
 pub mod services;
 pub mod shader;
 pub mod value;

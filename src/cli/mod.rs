@@ -4,6 +4,9 @@ mod check;
 mod common;
 mod parse;
 mod preprocess;
+mod shade;
+mod shade_output;
+mod shade_values;
 
 use std::process::ExitCode;
 
@@ -24,6 +27,8 @@ enum Command {
     Parse(parse::Args),
     /// Print the preprocessed text of a file, with `#line` markers (like `cpp`).
     Preprocess(preprocess::Args),
+    /// Run a shader on the canonical test grid (TESTGRID.md) and print its outputs.
+    Shade(shade::Args),
 }
 
 /// Exit status for a shader with errors.
@@ -37,6 +42,7 @@ pub fn main() -> ExitCode {
         Command::Check(args) => check::run(args),
         Command::Parse(args) => parse::run(args),
         Command::Preprocess(args) => preprocess::run(args),
+        Command::Shade(args) => shade::run(args),
     });
     ExitCode::from(status)
 }
