@@ -5,6 +5,7 @@
 pub mod color;
 pub mod fastmath;
 pub mod geometry;
+pub mod lighting;
 pub mod math;
 pub mod matrix;
 pub mod noise;
