@@ -1,1 +1,14 @@
-//! (filled in by the runtime shadeop work)
+//! String shadeops: `concat`, `format` / `printf` formatting and `match`.
+//!
+//! `printf` itself only formats here: the caller prints the text (once per active point).
+
+mod format;
+mod regex;
+
+pub use format::{FormatArg, FormatError, MAX_FIELD, format, format_into};
+pub use regex::{MAX_GROUP_DEPTH, MAX_PROGRAM, PatternError, PatternErrorKind, Regex, matches};
+
+/// `concat(a, b, ...)`: the strings joined with nothing in between.
+pub fn concat(parts: &[&str]) -> String {
+    parts.concat()
+}
