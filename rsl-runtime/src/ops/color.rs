@@ -173,7 +173,9 @@ pub fn hsv_to_rgb(c: Vec3) -> Vec3 {
     let h6 = wrap_unit(c.x) * 6.0;
     let vs = c.z * c.y;
     let ch = |n: f32| {
-        let m = (n + h6) % 6.0;
+        // n + h6 is in [0, 12): one conditional subtraction is the modulo (no fmod call).
+        let m = n + h6;
+        let m = if m >= 6.0 { m - 6.0 } else { m };
         c.z - vs * m.min(4.0 - m).clamp(0.0, 1.0)
     };
     Vec3::new(ch(5.0), ch(3.0), ch(1.0))
@@ -200,7 +202,8 @@ pub fn hsl_to_rgb(c: Vec3) -> Vec3 {
     let l = c.z;
     let a = c.y * l.min(1.0 - l);
     let ch = |n: f32| {
-        let m = (n + h12) % 12.0;
+        let m = n + h12;
+        let m = if m >= 12.0 { m - 12.0 } else { m };
         l - a * (m - 3.0).min(9.0 - m).clamp(-1.0, 1.0)
     };
     Vec3::new(ch(0.0), ch(8.0), ch(4.0))

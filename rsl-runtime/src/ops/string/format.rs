@@ -128,7 +128,7 @@ pub fn format(fmt: &str, args: &[FormatArg<'_>]) -> (String, Option<FormatError>
     (out, err)
 }
 
-/// Like [`format`], appending to `out`.
+/// Like [`format()`], appending to `out`.
 pub fn format_into(out: &mut String, fmt: &str, args: &[FormatArg<'_>]) -> Option<FormatError> {
     let mut first_error: Option<FormatError> = None;
     let mut note = |e: FormatError| {
