@@ -79,21 +79,13 @@ fn hsv_hue_wraps() {
         close(to_rgb(ColorSpace::Hsv, vec3(h, 1.0, 1.0)), expect, 1e-6);
     }
     // Hue 1 is hue 0.
-    close(
-        to_rgb(ColorSpace::Hsv, vec3(1.0, 1.0, 1.0)),
-        vec3(1.0, 0.0, 0.0),
-        1e-6,
-    );
+    close(to_rgb(ColorSpace::Hsv, vec3(1.0, 1.0, 1.0)), vec3(1.0, 0.0, 0.0), 1e-6);
 }
 
 #[test]
 fn hue_stays_below_one() {
     // (g - b)/d is a tiny negative number here; h must not round up to 1.
-    for c in [
-        vec3(1.0, 0.0, 1e-8),
-        vec3(1.0, 0.0, 1e-7),
-        vec3(0.9, 0.1, 0.1 + 1e-8),
-    ] {
+    for c in [vec3(1.0, 0.0, 1e-8), vec3(1.0, 0.0, 1e-7), vec3(0.9, 0.1, 0.1 + 1e-8)] {
         for space in [ColorSpace::Hsv, ColorSpace::Hsl] {
             let h = from_rgb(space, c).x;
             assert!((0.0..1.0).contains(&h), "{space:?} hue of {c} is {h}");
@@ -133,16 +125,8 @@ fn xyz_of_white_is_the_row_sums() {
     close(white, sums, 1e-6);
     close(white, vec3(0.950456, 1.0, 1.088754), 1e-6);
     // The primaries are the columns.
-    close(
-        from_rgb(ColorSpace::Xyz, vec3(1.0, 0.0, 0.0)),
-        vec3(0.412453, 0.212671, 0.019334),
-        1e-7,
-    );
-    close(
-        from_rgb(ColorSpace::Xyz, vec3(0.0, 0.0, 1.0)),
-        vec3(0.180423, 0.072169, 0.950227),
-        1e-7,
-    );
+    close(from_rgb(ColorSpace::Xyz, vec3(1.0, 0.0, 0.0)), vec3(0.412453, 0.212671, 0.019334), 1e-7);
+    close(from_rgb(ColorSpace::Xyz, vec3(0.0, 0.0, 1.0)), vec3(0.180423, 0.072169, 0.950227), 1e-7);
 }
 
 #[test]
@@ -169,47 +153,19 @@ fn xyy_of_white_is_the_d65_white_point() {
     assert_eq!(from_rgb(ColorSpace::XyY, Vec3::ZERO), Vec3::ZERO);
     assert_eq!(to_rgb(ColorSpace::XyY, Vec3::ZERO), Vec3::ZERO);
     // y = 0 on the way back gives X = Z = 0: only the Y column of the inverse remains.
-    close(
-        to_rgb(ColorSpace::XyY, vec3(0.3, 0.0, 1.0)),
-        vec3(-1.537151, 1.87599, -0.204041),
-        1e-5,
-    );
+    close(to_rgb(ColorSpace::XyY, vec3(0.3, 0.0, 1.0)), vec3(-1.537151, 1.87599, -0.204041), 1e-5);
 }
 
 #[test]
 fn yiq_by_hand() {
-    close(
-        from_rgb(ColorSpace::Yiq, Vec3::ONE),
-        vec3(1.0, 0.0, 0.0),
-        1e-6,
-    );
-    close(
-        from_rgb(ColorSpace::Yiq, vec3(1.0, 0.0, 0.0)),
-        vec3(0.299, 0.596, 0.212),
-        1e-7,
-    );
-    close(
-        from_rgb(ColorSpace::Yiq, vec3(0.0, 1.0, 0.0)),
-        vec3(0.587, -0.275, -0.523),
-        1e-7,
-    );
+    close(from_rgb(ColorSpace::Yiq, Vec3::ONE), vec3(1.0, 0.0, 0.0), 1e-6);
+    close(from_rgb(ColorSpace::Yiq, vec3(1.0, 0.0, 0.0)), vec3(0.299, 0.596, 0.212), 1e-7);
+    close(from_rgb(ColorSpace::Yiq, vec3(0.0, 1.0, 0.0)), vec3(0.587, -0.275, -0.523), 1e-7);
     // The inverse is close to the published R = Y + 0.956I + 0.620Q, G = Y - 0.272I - 0.647Q,
     // B = Y - 1.108I + 1.705Q.
-    close(
-        to_rgb(ColorSpace::Yiq, vec3(1.0, 0.0, 0.0)),
-        Vec3::ONE,
-        1e-6,
-    );
-    close(
-        to_rgb(ColorSpace::Yiq, vec3(0.0, 1.0, 0.0)),
-        vec3(0.956, -0.272, -1.108),
-        1e-3,
-    );
-    close(
-        to_rgb(ColorSpace::Yiq, vec3(0.0, 0.0, 1.0)),
-        vec3(0.620, -0.647, 1.705),
-        1e-3,
-    );
+    close(to_rgb(ColorSpace::Yiq, vec3(1.0, 0.0, 0.0)), Vec3::ONE, 1e-6);
+    close(to_rgb(ColorSpace::Yiq, vec3(0.0, 1.0, 0.0)), vec3(0.956, -0.272, -1.108), 1e-3);
+    close(to_rgb(ColorSpace::Yiq, vec3(0.0, 0.0, 1.0)), vec3(0.620, -0.647, 1.705), 1e-3);
 }
 
 #[test]
@@ -222,11 +178,8 @@ fn every_space_round_trips_over_a_grid() {
                 for space in ALL {
                     let back = to_rgb(space, from_rgb(space, c));
                     close(back, c, 1e-5);
-                    let via = ctransform(
-                        space,
-                        ColorSpace::Rgb,
-                        ctransform(ColorSpace::Rgb, space, c),
-                    );
+                    let via =
+                        ctransform(space, ColorSpace::Rgb, ctransform(ColorSpace::Rgb, space, c));
                     close(via, c, 1e-5);
                 }
             }
@@ -236,17 +189,8 @@ fn every_space_round_trips_over_a_grid() {
 
 #[test]
 fn out_of_gamut_values_round_trip_in_the_linear_spaces_and_hsv() {
-    for c in [
-        vec3(-0.2, 0.5, 1.5),
-        vec3(2.0, -1.0, 0.3),
-        vec3(-0.5, -0.25, -0.1),
-    ] {
-        for space in [
-            ColorSpace::Xyz,
-            ColorSpace::XyY,
-            ColorSpace::Yiq,
-            ColorSpace::Hsv,
-        ] {
+    for c in [vec3(-0.2, 0.5, 1.5), vec3(2.0, -1.0, 0.3), vec3(-0.5, -0.25, -0.1)] {
+        for space in [ColorSpace::Xyz, ColorSpace::XyY, ColorSpace::Yiq, ColorSpace::Hsv] {
             close(to_rgb(space, from_rgb(space, c)), c, 1e-5);
         }
     }

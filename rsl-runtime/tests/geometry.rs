@@ -28,11 +28,7 @@ fn lengths_and_distances() {
     assert_eq!(length(Vec3::ZERO), 0.0);
     assert_eq!(distance(vec3(1.0, 1.0, 1.0), vec3(3.0, 4.0, 7.0)), 7.0);
     close3(normalize(vec3(3.0, 4.0, 0.0)), vec3(0.6, 0.8, 0.0), 1e-7);
-    close3(
-        normalize(vec3(0.0, -1e-15, 0.0)),
-        vec3(0.0, -1.0, 0.0),
-        1e-6,
-    );
+    close3(normalize(vec3(0.0, -1e-15, 0.0)), vec3(0.0, -1.0, 0.0), 1e-6);
     assert_eq!(normalize(Vec3::ZERO), Vec3::ZERO);
 }
 
@@ -179,30 +175,15 @@ fn fresnel_directions() {
 
 #[test]
 fn rotate_about_a_line() {
-    close3(
-        rotate(Vec3::X, FRAC_PI_2, Vec3::ZERO, Vec3::Z),
-        Vec3::Y,
-        1e-6,
-    );
+    close3(rotate(Vec3::X, FRAC_PI_2, Vec3::ZERO, Vec3::Z), Vec3::Y, 1e-6);
     // About the vertical line through (1,1): (2,1,0) - (1,1,0) = x turns to y.
     let p0 = vec3(1.0, 1.0, 0.0);
     let p1 = vec3(1.0, 1.0, 5.0);
-    close3(
-        rotate(vec3(2.0, 1.0, 7.0), FRAC_PI_2, p0, p1),
-        vec3(1.0, 2.0, 7.0),
-        1e-6,
-    );
+    close3(rotate(vec3(2.0, 1.0, 7.0), FRAC_PI_2, p0, p1), vec3(1.0, 2.0, 7.0), 1e-6);
     // The opposite axis direction turns the other way.
-    close3(
-        rotate(vec3(2.0, 1.0, 0.0), FRAC_PI_2, p1, p0),
-        vec3(1.0, 0.0, 0.0),
-        1e-6,
-    );
+    close3(rotate(vec3(2.0, 1.0, 0.0), FRAC_PI_2, p1, p0), vec3(1.0, 0.0, 0.0), 1e-6);
     // Degenerate axis: unchanged.
-    assert_eq!(
-        rotate(vec3(2.0, 3.0, 4.0), 1.0, p0, p0),
-        vec3(2.0, 3.0, 4.0)
-    );
+    assert_eq!(rotate(vec3(2.0, 3.0, 4.0), 1.0, p0, p0), vec3(2.0, 3.0, 4.0));
 }
 
 #[test]

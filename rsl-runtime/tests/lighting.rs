@@ -24,11 +24,7 @@ fn diffuse_is_cl_times_the_cosine() {
     // Overhead light, L not normalized.
     close3(diffuse_term(cl, vec3(0.0, 0.0, 2.0), Vec3::Z), cl, 1e-7);
     // 60 degrees off the normal: cos = 1/2.
-    close3(
-        diffuse_term(cl, vec3(S60, 0.0, 0.5) * 7.0, Vec3::Z),
-        cl * 0.5,
-        1e-6,
-    );
+    close3(diffuse_term(cl, vec3(S60, 0.0, 0.5) * 7.0, Vec3::Z), cl * 0.5, 1e-6);
     // Grazing and zero L.
     close3(diffuse_term(cl, Vec3::X, Vec3::Z), Vec3::ZERO, 1e-7);
     assert_eq!(diffuse_term(cl, Vec3::ZERO, Vec3::Z), Vec3::ZERO);
@@ -59,15 +55,7 @@ fn specularbrdf_by_hand() {
     close(specularbrdf(l, n, v, 0.25), 0.75f32.powi(16), 1e-6);
     // L opposite V: H = 0, no highlight; L below the horizon: N.H < 0 -> 0.
     assert_eq!(specularbrdf(-v, n, v, 0.3), 0.0);
-    assert_eq!(
-        specularbrdf(
-            vec3(0.0, 0.0, -1.0),
-            n,
-            vec3(0.1, 0.0, -1.0).normalize(),
-            0.3
-        ),
-        0.0
-    );
+    assert_eq!(specularbrdf(vec3(0.0, 0.0, -1.0), n, vec3(0.1, 0.0, -1.0).normalize(), 0.3), 0.0);
     // Zero roughness stays finite: a pin-point highlight.
     assert_eq!(specularbrdf(v, n, v, 0.0), 1.0);
     assert_eq!(specularbrdf(l, n, v, 0.0), 0.0);
@@ -77,22 +65,14 @@ fn specularbrdf_by_hand() {
 fn specular_term_scales_cl() {
     let cl = vec3(2.0, 1.0, 0.5);
     let l = vec3(S60, 0.0, 0.5);
-    close3(
-        specular_term(cl, l, Vec3::Z, Vec3::Z, 0.5),
-        cl * 0.75f32.powi(8),
-        1e-6,
-    );
+    close3(specular_term(cl, l, Vec3::Z, Vec3::Z, 0.5), cl * 0.75f32.powi(8), 1e-6);
 }
 
 #[test]
 fn phong_by_hand() {
     let cl = vec3(1.0, 0.5, 0.25);
     // V along N: R = N. L at 60 degrees: R.Ln = 1/2, size 2 -> 1/4.
-    close3(
-        phong_term(cl, vec3(S60, 0.0, 0.5), Vec3::Z, Vec3::Z, 2.0),
-        cl * 0.25,
-        1e-6,
-    );
+    close3(phong_term(cl, vec3(S60, 0.0, 0.5), Vec3::Z, Vec3::Z, 2.0), cl * 0.25, 1e-6);
     // V at 60 degrees on one side, L mirrored on the other: R = Ln, full highlight. Inputs
     // need not be unit length.
     let v = vec3(S60, 0.0, 0.5) * 3.0;
@@ -103,8 +83,5 @@ fn phong_by_hand() {
     // The light along V instead: R.Ln = cos 120 < 0 -> 0.
     assert_eq!(phong_term(cl, v, n, v, 20.0), Vec3::ZERO);
     let r = phong_reflection(n, v);
-    assert_eq!(
-        phong_term_with(cl, l, r, 20.0),
-        phong_term(cl, l, n, v, 20.0)
-    );
+    assert_eq!(phong_term_with(cl, l, r, 20.0), phong_term(cl, l, n, v, 20.0));
 }

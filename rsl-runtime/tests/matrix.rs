@@ -29,9 +29,8 @@ fn close_rsl(m: Mat4, expect: [f32; 16], tol: f32) {
     }
 }
 
-const IDENTITY: [f32; 16] = [
-    1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0,
-];
+const IDENTITY: [f32; 16] =
+    [1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0];
 
 fn counting() -> [f32; 16] {
     core::array::from_fn(|k| k as f32 + 1.0)
@@ -62,28 +61,17 @@ fn translation_sits_in_row_three() {
     assert_eq!(comp(m, 0.0, 3.0), (0.0, None));
     assert_eq!(
         to_rsl(m),
-        [
-            1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 4.0, 5.0, 6.0, 1.0
-        ]
+        [1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 4.0, 5.0, 6.0, 1.0]
     );
 }
 
 #[test]
 fn out_of_range_components() {
     let m = from_rsl(counting());
-    for (r, c) in [
-        (4.0, 0.0),
-        (0.0, 4.0),
-        (-0.5, 0.0),
-        (f32::NAN, 1.0),
-        (1.0, f32::INFINITY),
-    ] {
+    for (r, c) in [(4.0, 0.0), (0.0, 4.0), (-0.5, 0.0), (f32::NAN, 1.0), (1.0, f32::INFINITY)] {
         let (v, e) = comp(m, r, c);
         assert_eq!(v, 0.0);
-        assert!(
-            matches!(e, Some(MatrixError::IndexOutOfRange { .. })),
-            "({r}, {c})"
-        );
+        assert!(matches!(e, Some(MatrixError::IndexOutOfRange { .. })), "({r}, {c})");
     }
     let mut n = m;
     assert_eq!(setcomp(&mut n, 1.0, 2.0, -7.0), None);
@@ -121,11 +109,7 @@ fn product_applies_the_left_matrix_first() {
     // p * (A*B) = (p*A)*B.
     let p = vec3(1.0, -2.0, 0.5);
     let (ma, mb) = (from_rsl(a), from_rsl(b));
-    close3(
-        transform_point(ab, p),
-        transform_point(mb, transform_point(ma, p)),
-        1e-6,
-    );
+    close3(transform_point(ab, p), transform_point(mb, transform_point(ma, p)), 1e-6);
 }
 
 #[test]
@@ -133,34 +117,19 @@ fn builders_compose_like_ri_calls() {
     // translate then rotate: result = R * T (row vectors), so a point is rotated about z by
     // 90 degrees, then moved by (1,0,0). R rows: (0,1,0,0), (-1,0,0,0), (0,0,1,0), (0,0,0,1);
     // R * T by hand = R with row 3 = (1,0,0,1).
-    let m = rotate(
-        translate(from_scalar(1.0), vec3(1.0, 0.0, 0.0)),
-        FRAC_PI_2,
-        Vec3::Z,
-    );
+    let m = rotate(translate(from_scalar(1.0), vec3(1.0, 0.0, 0.0)), FRAC_PI_2, Vec3::Z);
     close_rsl(
         m,
-        [
-            0.0, 1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0, 0.0, 0.0, 1.0,
-        ],
+        [0.0, 1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0, 0.0, 0.0, 1.0],
         1e-6,
     );
-    close3(
-        transform_point(m, vec3(1.0, 0.0, 0.0)),
-        vec3(1.0, 1.0, 0.0),
-        1e-6,
-    );
+    close3(transform_point(m, vec3(1.0, 0.0, 0.0)), vec3(1.0, 1.0, 0.0), 1e-6);
 
     // translate then scale: S * T = diag(2,3,4,1) with row 3 = (1,2,3,1).
-    let m = scale(
-        translate(from_scalar(1.0), vec3(1.0, 2.0, 3.0)),
-        vec3(2.0, 3.0, 4.0),
-    );
+    let m = scale(translate(from_scalar(1.0), vec3(1.0, 2.0, 3.0)), vec3(2.0, 3.0, 4.0));
     assert_eq!(
         to_rsl(m),
-        [
-            2.0, 0.0, 0.0, 0.0, 0.0, 3.0, 0.0, 0.0, 0.0, 0.0, 4.0, 0.0, 1.0, 2.0, 3.0, 1.0
-        ]
+        [2.0, 0.0, 0.0, 0.0, 0.0, 3.0, 0.0, 0.0, 0.0, 0.0, 4.0, 0.0, 1.0, 2.0, 3.0, 1.0]
     );
     assert_eq!(transform_point(m, Vec3::ONE), vec3(3.0, 5.0, 7.0));
 
@@ -168,50 +137,26 @@ fn builders_compose_like_ri_calls() {
     let m = translate(scaling(vec3(2.0, 3.0, 4.0)), vec3(1.0, 2.0, 3.0));
     assert_eq!(
         to_rsl(m),
-        [
-            2.0, 0.0, 0.0, 0.0, 0.0, 3.0, 0.0, 0.0, 0.0, 0.0, 4.0, 0.0, 2.0, 6.0, 12.0, 1.0
-        ]
+        [2.0, 0.0, 0.0, 0.0, 0.0, 3.0, 0.0, 0.0, 0.0, 0.0, 4.0, 0.0, 2.0, 6.0, 12.0, 1.0]
     );
     assert_eq!(transform_point(m, Vec3::ONE), vec3(4.0, 9.0, 16.0));
 
     // Builders on the identity are the plain matrices.
     assert_eq!(translate(Mat4::IDENTITY, Vec3::ONE), translation(Vec3::ONE));
-    assert_eq!(
-        scale(Mat4::IDENTITY, Vec3::ONE * 2.0),
-        scaling(Vec3::ONE * 2.0)
-    );
+    assert_eq!(scale(Mat4::IDENTITY, Vec3::ONE * 2.0), scaling(Vec3::ONE * 2.0));
 }
 
 #[test]
 fn rotations_follow_the_right_hand_rule_in_radians() {
     let q = FRAC_PI_2;
-    close3(
-        transform_point(rotation(q, Vec3::Z), Vec3::X),
-        Vec3::Y,
-        1e-6,
-    );
-    close3(
-        transform_point(rotation(q, Vec3::X), Vec3::Y),
-        Vec3::Z,
-        1e-6,
-    );
-    close3(
-        transform_point(rotation(q, Vec3::Y), Vec3::Z),
-        Vec3::X,
-        1e-6,
-    );
+    close3(transform_point(rotation(q, Vec3::Z), Vec3::X), Vec3::Y, 1e-6);
+    close3(transform_point(rotation(q, Vec3::X), Vec3::Y), Vec3::Z, 1e-6);
+    close3(transform_point(rotation(q, Vec3::Y), Vec3::Z), Vec3::X, 1e-6);
     // The axis need not be unit length.
-    close3(
-        transform_point(rotation(q, vec3(0.0, 0.0, 5.0)), Vec3::X),
-        Vec3::Y,
-        1e-6,
-    );
+    close3(transform_point(rotation(q, vec3(0.0, 0.0, 5.0)), Vec3::X), Vec3::Y, 1e-6);
     // pi radians, not degrees.
     close3(
-        transform_point(
-            rotate(Mat4::IDENTITY, core::f32::consts::PI, Vec3::Z),
-            Vec3::X,
-        ),
+        transform_point(rotate(Mat4::IDENTITY, core::f32::consts::PI, Vec3::Z), Vec3::X),
         -Vec3::X,
         1e-6,
     );
@@ -227,10 +172,7 @@ fn rotations_follow_the_right_hand_rule_in_radians() {
 fn translation_moves_points_but_not_vectors() {
     let m = translation(vec3(1.0, 2.0, 3.0));
     assert_eq!(transform_point(m, vec3(1.0, 1.0, 1.0)), vec3(2.0, 3.0, 4.0));
-    assert_eq!(
-        transform_vector(m, vec3(1.0, 1.0, 1.0)),
-        vec3(1.0, 1.0, 1.0)
-    );
+    assert_eq!(transform_vector(m, vec3(1.0, 1.0, 1.0)), vec3(1.0, 1.0, 1.0));
     let (n, e) = transform_normal(m, vec3(0.0, 0.0, 1.0));
     assert_eq!((n, e), (vec3(0.0, 0.0, 1.0), None));
 }
@@ -246,10 +188,7 @@ fn points_get_the_homogeneous_divide() {
     // w = 0 (z = 0 here) is guarded: the undivided coordinates come back, no inf/NaN.
     assert_eq!(transform_point(m, vec3(3.0, 5.0, 0.0)), vec3(3.0, 5.0, 0.0));
     // Vectors are not divided.
-    assert_eq!(
-        transform_vector(m, vec3(2.0, 4.0, 2.0)),
-        vec3(2.0, 4.0, 2.0)
-    );
+    assert_eq!(transform_vector(m, vec3(2.0, 4.0, 2.0)), vec3(2.0, 4.0, 2.0));
 }
 
 #[test]
@@ -326,10 +265,7 @@ fn singular_inverse_is_identity_with_an_error() {
     }
     let a = translation(Vec3::ONE);
     assert_eq!(div(a, from_scalar(0.0)), (a, Some(MatrixError::Singular)));
-    assert_eq!(
-        scalar_div(3.0, from_scalar(0.0)),
-        (from_scalar(3.0), Some(MatrixError::Singular))
-    );
+    assert_eq!(scalar_div(3.0, from_scalar(0.0)), (from_scalar(3.0), Some(MatrixError::Singular)));
 }
 
 #[test]
@@ -338,9 +274,7 @@ fn determinants_of_known_matrices() {
     assert_eq!(determinant(translation(vec3(5.0, 6.0, 7.0))), 1.0);
     assert!((determinant(rotation(0.4, vec3(1.0, 1.0, 0.0))) - 1.0).abs() < 1e-6);
     // Upper triangular: the product of the diagonal, 1*5*8*10.
-    let tri = [
-        1.0, 2.0, 3.0, 4.0, 0.0, 5.0, 6.0, 7.0, 0.0, 0.0, 8.0, 9.0, 0.0, 0.0, 0.0, 10.0,
-    ];
+    let tri = [1.0, 2.0, 3.0, 4.0, 0.0, 5.0, 6.0, 7.0, 0.0, 0.0, 8.0, 9.0, 0.0, 0.0, 0.0, 10.0];
     assert_eq!(determinant(from_rsl(tri)), 400.0);
     // Swapping two rows of the identity negates it.
     let mut swap = IDENTITY;

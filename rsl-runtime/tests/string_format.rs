@@ -86,27 +86,15 @@ fn triples_per_component() {
     let p = Triple(vec3(1.0, 2.0, 3.0));
     assert_eq!(ok("%p", &[p]), "1.000000,2.000000,3.000000");
     assert_eq!(ok("%.0p", &[p]), "1,2,3");
-    assert_eq!(
-        ok("%n", &[Triple(vec3(0.0, 0.0, -1.0))]),
-        "0.000000,0.000000,-1.000000"
-    );
-    assert_eq!(
-        ok("%5.1c", &[Triple(vec3(0.5, 0.26, 1.0))]),
-        "  0.5,  0.3,  1.0"
-    );
-    assert_eq!(
-        ok("%-4.1c|", &[Triple(vec3(0.5, 0.26, 1.0))]),
-        "0.5 ,0.3 ,1.0 |"
-    );
+    assert_eq!(ok("%n", &[Triple(vec3(0.0, 0.0, -1.0))]), "0.000000,0.000000,-1.000000");
+    assert_eq!(ok("%5.1c", &[Triple(vec3(0.5, 0.26, 1.0))]), "  0.5,  0.3,  1.0");
+    assert_eq!(ok("%-4.1c|", &[Triple(vec3(0.5, 0.26, 1.0))]), "0.5 ,0.3 ,1.0 |");
     assert_eq!(ok("%+.0p", &[Triple(vec3(1.0, -2.0, 0.0))]), "+1,-2,+0");
 }
 
 #[test]
 fn matrices_row_major() {
-    assert_eq!(
-        ok("%.0m", &[Matrix(from_scalar(1.0))]),
-        "1,0,0,0,0,1,0,0,0,0,1,0,0,0,0,1"
-    );
+    assert_eq!(ok("%.0m", &[Matrix(from_scalar(1.0))]), "1,0,0,0,0,1,0,0,0,0,1,0,0,0,0,1");
     // The translation is row 3.
     assert_eq!(
         ok("%.0m", &[Matrix(translation(vec3(1.0, 2.0, 3.0)))]),
@@ -136,12 +124,7 @@ fn strings_and_percent() {
 fn mixed_conversions() {
     let s = ok(
         "P=%.1p k=%d name=%s %g%%",
-        &[
-            Triple(vec3(0.5, 0.25, 1.0)),
-            Float(3.7),
-            Str("plastic"),
-            Float(50.0),
-        ],
+        &[Triple(vec3(0.5, 0.25, 1.0)), Float(3.7), Str("plastic"), Float(50.0)],
     );
     assert_eq!(s, "P=0.5,0.2,1.0 k=3 name=plastic 50%");
 }
@@ -150,50 +133,26 @@ fn mixed_conversions() {
 fn too_few_arguments() {
     let (s, e) = format("%f and %5.2f", &[Float(1.0)]);
     assert_eq!(s, "1.000000 and %5.2f");
-    assert_eq!(
-        e,
-        Some(FormatError::MissingArgument {
-            spec: "%5.2f".into()
-        })
-    );
+    assert_eq!(e, Some(FormatError::MissingArgument { spec: "%5.2f".into() }));
 }
 
 #[test]
 fn type_mismatch_prints_the_natural_form() {
     let (s, e) = format("[%f]", &[Str("x")]);
     assert_eq!(s, "[x]");
-    assert_eq!(
-        e,
-        Some(FormatError::TypeMismatch {
-            spec: "%f".into(),
-            index: 0,
-            found: "string"
-        })
-    );
+    assert_eq!(e, Some(FormatError::TypeMismatch { spec: "%f".into(), index: 0, found: "string" }));
     let (s, e) = format("%s", &[Float(2.0)]);
     assert_eq!(s, "2.000000");
-    assert!(matches!(
-        e,
-        Some(FormatError::TypeMismatch { found: "float", .. })
-    ));
+    assert!(matches!(e, Some(FormatError::TypeMismatch { found: "float", .. })));
     let (s, e) = format("%.1d", &[Triple(vec3(1.0, 2.0, 3.0))]);
     assert_eq!(s, "1.0,2.0,3.0");
-    assert!(matches!(
-        e,
-        Some(FormatError::TypeMismatch {
-            found: "triple",
-            ..
-        })
-    ));
+    assert!(matches!(e, Some(FormatError::TypeMismatch { found: "triple", .. })));
     let (s, e) = format("%p", &[Float(1.0)]);
     assert_eq!(s, "1.000000");
     assert!(e.is_some());
     let (s, e) = format("%c %f", &[Matrix(from_scalar(0.0)), Float(1.0)]);
     assert!(s.ends_with(",0.000000 1.000000"));
-    assert!(matches!(
-        e,
-        Some(FormatError::TypeMismatch { index: 0, .. })
-    ));
+    assert!(matches!(e, Some(FormatError::TypeMismatch { index: 0, .. })));
 }
 
 #[test]
@@ -226,15 +185,8 @@ fn huge_widths_are_clamped() {
 
 #[test]
 fn errors_display() {
-    let e = FormatError::TypeMismatch {
-        spec: "%f".into(),
-        index: 1,
-        found: "string",
-    };
-    assert_eq!(
-        e.to_string(),
-        "argument 2 is a string, which \"%f\" cannot print"
-    );
+    let e = FormatError::TypeMismatch { spec: "%f".into(), index: 1, found: "string" };
+    assert_eq!(e.to_string(), "argument 2 is a string, which \"%f\" cannot print");
 }
 
 #[test]

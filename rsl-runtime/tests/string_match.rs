@@ -243,10 +243,7 @@ fn bad_patterns_give_zero_and_an_error() {
     // Errors say where.
     let e = bad("ab[cd");
     assert_eq!(e.offset, 2);
-    assert_eq!(
-        e.to_string(),
-        "bad regular expression at character 2: [ without a closing ]"
-    );
+    assert_eq!(e.to_string(), "bad regular expression at character 2: [ without a closing ]");
 }
 
 #[test]
@@ -260,11 +257,7 @@ fn no_exponential_blowup() {
     assert!(!m("^\\(a\\?\\)\\{30\\}a\\{30\\}$", &"a".repeat(29)));
     assert!(m("^\\(a\\?\\)\\{30\\}a\\{30\\}$", &"a".repeat(30)));
     // Generous even for a debug build on a busy machine; exponential would take forever.
-    assert!(
-        start.elapsed() < Duration::from_secs(20),
-        "{:?}",
-        start.elapsed()
-    );
+    assert!(start.elapsed() < Duration::from_secs(20), "{:?}", start.elapsed());
 }
 
 #[test]

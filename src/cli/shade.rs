@@ -14,7 +14,7 @@ use rsl::runtime::services::Services;
 use rsl::runtime::value::Value;
 
 use super::common::PreprocessorFlags;
-use super::shade_output::{json, Column};
+use super::shade_output::{Column, json};
 use super::shade_values::{parse_matrix, parse_param};
 use super::{EXIT_ERRORS, EXIT_USAGE};
 
@@ -174,7 +174,10 @@ fn shade(args: &Args) -> Result<String, Failure> {
         let light_entry = compiled(Path::new(file))?;
         let inst = instantiate(light_entry, &overrides)?;
         let light = inst.into_light().ok_or_else(|| {
-            Failure::Usage(format!("--light {file}: `{}` is not a light shader", light_entry.info.name))
+            Failure::Usage(format!(
+                "--light {file}: `{}` is not a light shader",
+                light_entry.info.name
+            ))
         })?;
         lights.push(LightInstance::new(Arc::clone(&light), Mat4::IDENTITY));
     }
@@ -208,7 +211,9 @@ fn shade(args: &Args) -> Result<String, Failure> {
     for name in names {
         let col = global_column(&g, &name)
             .or_else(|| param_column(&g, &shader, &name))
-            .ok_or_else(|| Failure::Usage(format!("--print {name}: no such variable of `{}`", entry.info.name)))?;
+            .ok_or_else(|| {
+                Failure::Usage(format!("--print {name}: no such variable of `{}`", entry.info.name))
+            })?;
         outputs.push((name, col));
     }
     Ok(json(entry.info.name, entry.info.ty.name(), (w, h), &outputs))

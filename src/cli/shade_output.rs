@@ -93,7 +93,12 @@ fn column(out: &mut String, c: &Column) {
 }
 
 /// `{"shader":NAME,"type":TYPE,"grid":[W,H],"outputs":{...}}` followed by a newline.
-pub(crate) fn json(shader: &str, ty: &str, grid: (usize, usize), outputs: &[(String, Column)]) -> String {
+pub(crate) fn json(
+    shader: &str,
+    ty: &str,
+    grid: (usize, usize),
+    outputs: &[(String, Column)],
+) -> String {
     let mut out = String::from("{\"shader\":");
     string(&mut out, shader);
     out.push_str(",\"type\":");

@@ -16,8 +16,9 @@ fn floats(text: &str) -> Result<Vec<f32>, String> {
 /// A matrix from 16 row-major numbers.
 pub(crate) fn parse_matrix(text: &str) -> Result<Mat4, String> {
     let v = floats(text)?;
-    let rows: [f32; 16] =
-        v.try_into().map_err(|v: Vec<f32>| format!("a matrix needs 16 numbers, got {}", v.len()))?;
+    let rows: [f32; 16] = v
+        .try_into()
+        .map_err(|v: Vec<f32>| format!("a matrix needs 16 numbers, got {}", v.len()))?;
     Ok(matrix::from_rsl(rows))
 }
 
@@ -31,7 +32,12 @@ pub(crate) fn parse_param(p: &ParamInfo, text: &str) -> Result<Value, String> {
         if v.len() == n {
             Ok(())
         } else {
-            Err(format!("`{}` is {}, which needs {n} number(s), got {}", p.name, p.ty.name(), v.len()))
+            Err(format!(
+                "`{}` is {}, which needs {n} number(s), got {}",
+                p.name,
+                p.ty.name(),
+                v.len()
+            ))
         }
     };
     match (p.ty, p.array_len) {
@@ -63,7 +69,10 @@ pub(crate) fn parse_param(p: &ParamInfo, text: &str) -> Result<Value, String> {
         (_, Some(_)) => {
             let v = floats(text)?;
             if v.is_empty() || v.len() % 3 != 0 {
-                return Err(format!("`{}` is an array of triples: give 3 numbers per element", p.name));
+                return Err(format!(
+                    "`{}` is an array of triples: give 3 numbers per element",
+                    p.name
+                ));
             }
             Ok(Value::TripleArray(v.chunks(3).map(triple).collect()))
         }

@@ -67,10 +67,7 @@ impl ColorSpace {
             ("xyy", ColorSpace::XyY),
             ("yiq", ColorSpace::Yiq),
         ];
-        NAMES
-            .iter()
-            .find(|(n, _)| n.eq_ignore_ascii_case(name))
-            .map(|&(_, s)| s)
+        NAMES.iter().find(|(n, _)| n.eq_ignore_ascii_case(name)).map(|&(_, s)| s)
     }
 
     /// Like [`ColorSpace::from_name`], but an unknown name is an error value to report.
@@ -278,11 +275,7 @@ pub fn from_rgb(space: ColorSpace, c: Vec3) -> Vec3 {
 /// `ctransform(from, to, c)`: `c` converted from space `from` to space `to` (through rgb).
 #[inline]
 pub fn ctransform(from: ColorSpace, to: ColorSpace, c: Vec3) -> Vec3 {
-    if from == to {
-        c
-    } else {
-        from_rgb(to, to_rgb(from, c))
-    }
+    if from == to { c } else { from_rgb(to, to_rgb(from, c)) }
 }
 
 /// A component index outside 0..=2 given to `comp` / `setcomp` of a triple.
@@ -301,11 +294,7 @@ impl std::error::Error for ComponentIndexError {}
 #[inline]
 fn component_index(i: f32) -> Option<usize> {
     let f = i.floor();
-    if (0.0..3.0).contains(&f) {
-        Some(f as usize)
-    } else {
-        None
-    }
+    if (0.0..3.0).contains(&f) { Some(f as usize) } else { None }
 }
 
 /// `comp(c, i)`: component `i` (rounded down; green = 1) of a colour or other triple. An index

@@ -37,11 +37,7 @@ pub fn ptlined(p0: Vec3, p1: Vec3, q: Vec3) -> f32 {
     let d = p1 - p0;
     let l2 = d.dot(d);
     // Parameter of the closest point on the line, clamped to the segment.
-    let t = if l2 > 0.0 {
-        ((q - p0).dot(d) / l2).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
+    let t = if l2 > 0.0 { ((q - p0).dot(d) / l2).clamp(0.0, 1.0) } else { 0.0 };
     (q - (p0 + d * t)).length()
 }
 
@@ -68,11 +64,7 @@ pub fn reflect(i: Vec3, n: Vec3) -> Vec3 {
 pub fn refract(i: Vec3, n: Vec3, eta: f32) -> Vec3 {
     let c = i.dot(n);
     let k = 1.0 - eta * eta * (1.0 - c * c);
-    if k < 0.0 {
-        Vec3::ZERO
-    } else {
-        i * eta - n * (eta * c + k.sqrt())
-    }
+    if k < 0.0 { Vec3::ZERO } else { i * eta - n * (eta * c + k.sqrt()) }
 }
 
 /// The Fresnel reflection and transmission coefficients `(Kr, Kt)` of an unpolarized ray: the
@@ -100,11 +92,7 @@ pub fn fresnel(i: Vec3, n: Vec3, eta: f32) -> (f32, f32) {
     let rs = ratio(c - g, c + g);
     let rp = ratio(e2 * c - g, e2 * c + g);
     let kr = 0.5 * (rs + rp);
-    let kr = if g2 < 0.0 || g2.is_nan() || kr.is_nan() {
-        1.0
-    } else {
-        kr.clamp(0.0, 1.0)
-    };
+    let kr = if g2 < 0.0 || g2.is_nan() || kr.is_nan() { 1.0 } else { kr.clamp(0.0, 1.0) };
     (kr, 1.0 - kr)
 }
 
@@ -158,11 +146,7 @@ impl Orientation {
     /// TESTGRID.md uses `Orientation::for_space(true, false)` = [`Orientation::Negated`].
     #[inline]
     pub const fn for_space(left_handed: bool, inside: bool) -> Orientation {
-        if left_handed != inside {
-            Orientation::Negated
-        } else {
-            Orientation::Cross
-        }
+        if left_handed != inside { Orientation::Negated } else { Orientation::Cross }
     }
 }
 

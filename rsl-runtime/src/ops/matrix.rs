@@ -126,11 +126,7 @@ pub fn inverse(m: Mat4) -> (Mat4, Option<MatrixError>) {
     // Transposing commutes with inversion, so the stored form's inverse is the stored form of
     // RSL's inverse.
     let inv = m.inverse();
-    if inv.is_finite() {
-        (inv, None)
-    } else {
-        (Mat4::IDENTITY, Some(MatrixError::Singular))
-    }
+    if inv.is_finite() { (inv, None) } else { (Mat4::IDENTITY, Some(MatrixError::Singular)) }
 }
 
 /// RSL `a / b` = `a * inverse(b)`. A singular `b` uses the identity for its inverse (so the

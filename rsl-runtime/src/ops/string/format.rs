@@ -92,11 +92,7 @@ impl fmt::Display for FormatError {
         match self {
             FormatError::MissingArgument { spec } => write!(f, "no argument for \"{spec}\""),
             FormatError::TypeMismatch { spec, index, found } => {
-                write!(
-                    f,
-                    "argument {} is a {found}, which \"{spec}\" cannot print",
-                    index + 1
-                )
+                write!(f, "argument {} is a {found}, which \"{spec}\" cannot print", index + 1)
             }
             FormatError::UnknownConversion(s) => write!(f, "unknown conversion \"{s}\""),
             FormatError::IncompleteConversion => write!(f, "format ends inside a conversion"),
@@ -159,9 +155,7 @@ pub fn format_into(out: &mut String, fmt: &str, args: &[FormatArg<'_>]) -> Optio
         };
         let Some(arg) = args.get(next_arg) else {
             out.push_str(written);
-            note(FormatError::MissingArgument {
-                spec: written.to_owned(),
-            });
+            note(FormatError::MissingArgument { spec: written.to_owned() });
             continue;
         };
         if !want.accepts(arg) {
@@ -172,19 +166,12 @@ pub fn format_into(out: &mut String, fmt: &str, args: &[FormatArg<'_>]) -> Optio
             });
         }
         next_arg += 1;
-        let conv = if want.accepts(arg) {
-            conv
-        } else {
-            natural_conversion(arg)
-        };
+        let conv = if want.accepts(arg) { conv } else { natural_conversion(arg) };
         write_arg(out, &spec, conv, arg);
     }
     out.push_str(rest);
     if next_arg < args.len() {
-        note(FormatError::ExtraArguments {
-            used: next_arg,
-            given: args.len(),
-        });
+        note(FormatError::ExtraArguments { used: next_arg, given: args.len() });
     }
     first_error
 }

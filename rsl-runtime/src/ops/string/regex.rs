@@ -91,11 +91,7 @@ impl fmt::Display for PatternError {
             PatternErrorKind::TrailingBackslash => "pattern ends in \\".to_owned(),
             PatternErrorKind::TooLarge => "pattern is too large".to_owned(),
         };
-        write!(
-            f,
-            "bad regular expression at character {}: {what}",
-            self.offset
-        )
+        write!(f, "bad regular expression at character {}: {what}", self.offset)
     }
 }
 
@@ -120,22 +116,14 @@ pub struct Regex {
 impl Regex {
     /// Compiles a POSIX basic regular expression.
     pub fn new(pattern: &str) -> Result<Regex, PatternError> {
-        let mut p = Parser {
-            s: pattern.chars().collect(),
-            i: 0,
-            depth: 0,
-            sets: Vec::new(),
-        };
+        let mut p = Parser { s: pattern.chars().collect(), i: 0, depth: 0, sets: Vec::new() };
         let ast = p.parse_alt(0)?;
         if p.i < p.s.len() {
             // parse_alt at depth 0 only stops early at a `\)`.
             return Err(p.error(PatternErrorKind::UnmatchedCloseGroup));
         }
         if size(&ast) >= MAX_PROGRAM {
-            return Err(PatternError {
-                offset: 0,
-                kind: PatternErrorKind::TooLarge,
-            });
+            return Err(PatternError { offset: 0, kind: PatternErrorKind::TooLarge });
         }
         let mut prog = Vec::new();
         emit(&ast, &mut prog);
@@ -214,10 +202,7 @@ struct ThreadSet {
 
 impl ThreadSet {
     fn new(n: usize) -> ThreadSet {
-        ThreadSet {
-            dense: Vec::with_capacity(n),
-            sparse: vec![0; n],
-        }
+        ThreadSet { dense: Vec::with_capacity(n), sparse: vec![0; n] }
     }
 
     fn len(&self) -> usize {
@@ -263,30 +248,21 @@ enum Node {
     Eol,
     Concat(Vec<Node>),
     Alt(Vec<Node>),
-    Repeat {
-        node: Box<Node>,
-        min: u32,
-        max: Option<u32>,
-    },
+    Repeat { node: Box<Node>, min: u32, max: Option<u32> },
 }
 
 /// The number of instructions `emit` produces for `node` (saturating).
 fn size(node: &Node) -> usize {
     match node {
         Node::Concat(v) => v.iter().map(size).fold(0, usize::saturating_add),
-        Node::Alt(v) => v
-            .iter()
-            .map(|n| size(n).saturating_add(2))
-            .fold(0, usize::saturating_add),
+        Node::Alt(v) => v.iter().map(|n| size(n).saturating_add(2)).fold(0, usize::saturating_add),
         Node::Repeat { node, min, max } => {
             let body = size(node);
             let copies = match max {
                 Some(mx) => *mx as usize,
                 None => *min as usize + 1,
             };
-            body.saturating_add(1)
-                .saturating_mul(copies)
-                .saturating_add(1)
+            body.saturating_add(1).saturating_mul(copies).saturating_add(1)
         }
         _ => 1,
     }
@@ -440,10 +416,7 @@ struct Parser {
 
 impl Parser {
     fn error(&self, kind: PatternErrorKind) -> PatternError {
-        PatternError {
-            offset: self.i,
-            kind,
-        }
+        PatternError { offset: self.i, kind }
     }
 
     fn peek(&self, k: usize) -> Option<char> {
@@ -611,10 +584,7 @@ impl Parser {
     fn parse_interval(&mut self) -> Result<(u32, Option<u32>), PatternError> {
         let start = self.i;
         self.i += 2;
-        let bad = || PatternError {
-            offset: start,
-            kind: PatternErrorKind::BadInterval,
-        };
+        let bad = || PatternError { offset: start, kind: PatternErrorKind::BadInterval };
         let min = self.parse_number().ok_or_else(bad)?;
         let max = if self.peek(0) == Some(',') {
             self.i += 1;
@@ -645,10 +615,8 @@ impl Parser {
     /// The bracket expression after `[`, up to and including its `]`.
     fn parse_bracket(&mut self) -> Result<Bracket, PatternError> {
         let open = self.i - 1;
-        let unterminated = PatternError {
-            offset: open,
-            kind: PatternErrorKind::UnterminatedBracket,
-        };
+        let unterminated =
+            PatternError { offset: open, kind: PatternErrorKind::UnterminatedBracket };
         let mut b = Bracket::default();
         if self.peek(0) == Some('^') {
             b.negate = true;
@@ -686,10 +654,7 @@ impl Parser {
                     }
                 };
                 if hi < lo {
-                    return Err(PatternError {
-                        offset: at,
-                        kind: PatternErrorKind::InvalidRange,
-                    });
+                    return Err(PatternError { offset: at, kind: PatternErrorKind::InvalidRange });
                 }
                 b.ranges.push((lo, hi));
             } else {
@@ -744,10 +709,6 @@ impl Parser {
 fn wrap_last(items: &mut [Node], min: u32, max: Option<u32>) {
     if let Some(last) = items.last_mut() {
         let node = core::mem::replace(last, Node::Concat(Vec::new()));
-        *last = Node::Repeat {
-            node: Box::new(node),
-            min,
-            max,
-        };
+        *last = Node::Repeat { node: Box::new(node), min, max };
     }
 }
