@@ -1,0 +1,8 @@
+// expect: error 3:1 #endif without #if
+// endif_without_if: an #endif with no open conditional.
+#endif
+surface endif_without_if()
+{
+    Ci = Cs;
+    Oi = Os;
+}

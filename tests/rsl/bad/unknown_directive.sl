@@ -1,0 +1,9 @@
+// expect: error 3:1 unknown preprocessor directive #frobnicate
+// unknown_directive: a directive name the preprocessor does not know, outside any skipped block.
+#frobnicate on
+
+surface unknown_directive()
+{
+    Ci = Cs;
+    Oi = Os;
+}
