@@ -2,11 +2,12 @@
 //!
 //! Data flows one way through the stages, each in its own module:
 //! `preprocess` (C preprocessor with a source map) -> `syntax` (pest grammar -> AST) ->
-//! later `sema` (names, types, classes) and `ir`. Every stage reports into one
-//! [`diag::Diagnostics`] accumulator, and the driver stops before the next stage when a stage
-//! reported an error.
+//! `sema` (names, types, classes) and later `ir`. Every stage
+//! reports into one [`diag::Diagnostics`] accumulator, and the driver stops before the next
+//! stage when a stage reported an error.
 
 pub mod diag;
 pub mod preprocess;
+pub mod sema;
 pub mod source;
 pub mod syntax;
