@@ -2,10 +2,11 @@
 //!
 //! Data flows one way through the stages, each in its own module:
 //! `preprocess` (C preprocessor with a source map) -> `syntax` (pest grammar -> AST) ->
-//! `sema` (names, types, classes) and later `ir`. Every stage
+//! `sema` (names, types, classes; the builtin table in `builtins`) and later `ir`. Every stage
 //! reports into one [`diag::Diagnostics`] accumulator, and the driver stops before the next
 //! stage when a stage reported an error.
 
+pub mod builtins;
 pub mod diag;
 pub mod preprocess;
 pub mod sema;
