@@ -2,12 +2,14 @@
 //!
 //! Data flows one way through the stages, each in its own module:
 //! `preprocess` (C preprocessor with a source map) -> `syntax` (pest grammar -> AST) ->
-//! later `sema` (names, types, classes) and `ir`. Every stage reports into one
-//! [`diag::Diagnostics`] accumulator, and the driver stops before the next stage when a stage
-//! reported an error.
+//! `sema` (names, types, classes; the builtin table in `builtins`) and later `ir`. Every stage
+//! reports into one [`diag::Diagnostics`] accumulator, and the driver stops before the next
+//! stage when a stage reported an error.
 
+pub mod builtins;
 pub mod diag;
 pub mod driver;
 pub mod preprocess;
+pub mod sema;
 pub mod source;
 pub mod syntax;
