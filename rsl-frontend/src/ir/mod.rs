@@ -123,7 +123,7 @@ pub enum Const {
 }
 
 /// A body of code: its statements and the arena of the expressions they use.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct Body {
     pub block: Block,
     pub exprs: Vec<Expr>,

@@ -10,6 +10,7 @@
 
 pub mod conversions;
 pub mod operators;
+pub mod typed_ast;
 pub mod types;
 
 pub use conversions::{Conversion, class_flow_error, common_type, conversion_error, convert};
