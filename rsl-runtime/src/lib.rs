@@ -26,3 +26,13 @@ pub mod registry;
 pub mod services;
 pub mod shader;
 pub mod value;
+
+/// Brings in the shaders a build script compiled with `rsl_codegen::compile_dir` (or a
+/// `Builder` with the default output folder): one `pub mod NAME` per shader, and
+/// `pub static REGISTRY` listing them by name.
+#[macro_export]
+macro_rules! include_shaders {
+    () => {
+        include!(concat!(env!("OUT_DIR"), "/rsl/shaders.rs"));
+    };
+}
