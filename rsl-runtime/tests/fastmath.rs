@@ -1,23 +1,9 @@
 //! The fast math functions against `std` (and f64 references) over dense sweeps and extremes.
 
-use rsl_runtime::ops::fastmath as fm;
+mod common;
 
-/// A deterministic stream of u32 values (SplitMix32-style), so failures are reproducible.
-struct Bits(u32);
-impl Bits {
-    fn next(&mut self) -> u32 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9);
-        let mut z = self.0;
-        z = (z ^ (z >> 16)).wrapping_mul(0x21F0_AAAD);
-        z = (z ^ (z >> 15)).wrapping_mul(0x735A_2D97);
-        z ^ (z >> 15)
-    }
-    /// A uniformly random f32 in [lo, hi].
-    fn uniform(&mut self, lo: f32, hi: f32) -> f32 {
-        let u = (self.next() >> 8) as f32 / 16_777_216.0;
-        lo + (hi - lo) * u
-    }
-}
+use common::Bits;
+use rsl_runtime::ops::fastmath as fm;
 
 const SPECIALS: [f32; 16] = [
     0.0,
