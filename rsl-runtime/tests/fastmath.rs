@@ -331,3 +331,68 @@ fn pow_special_cases_match_std() {
         }
     }
 }
+
+#[test]
+fn atan_relative_error() {
+    let mut bits = Bits(13);
+    let mut xs: Vec<f32> = sweep(-20.0, 20.0, 1_000_000).collect();
+    xs.extend((0..300_000).map(|_| f32::from_bits(bits.next() & 0xFF7F_FFFF)));
+    let e = max_rel_err(
+        xs.iter().copied().filter(|x| *x != 0.0),
+        fm::atan,
+        f64::atan,
+    );
+    assert!(e <= 3e-7, "atan: {e:e}");
+    assert!(same(fm::atan(0.0), 0.0) && same(fm::atan(-0.0), -0.0));
+    assert_eq!(fm::atan(f32::INFINITY), std::f32::consts::FRAC_PI_2);
+    assert_eq!(fm::atan(f32::NEG_INFINITY), -std::f32::consts::FRAC_PI_2);
+    assert!(fm::atan(f32::NAN).is_nan());
+}
+
+#[test]
+fn atan2_error_and_quadrants() {
+    let mut bits = Bits(17);
+    let mut worst = 0.0f64;
+    for _ in 0..1_000_000 {
+        let (y, x) = (bits.uniform(-10.0, 10.0), bits.uniform(-10.0, 10.0));
+        let want = (y as f64).atan2(x as f64);
+        let err = ((fm::atan2(y, x) as f64 - want) / want).abs();
+        worst = worst.max(err);
+    }
+    assert!(worst <= 3e-7, "atan2: {worst:e}");
+    let inf = f32::INFINITY;
+    let cases = [
+        0.0, -0.0, 1.0, -1.0, 1e-45, -1e-45, 3e38, -3e38, inf, -inf, 0.5, -2.0,
+    ];
+    for y in cases {
+        for x in cases {
+            let (got, want) = (fm::atan2(y, x), y.atan2(x));
+            let ok = same(got, want) || ((got - want) / want).abs() <= 3e-7;
+            assert!(ok, "atan2({y}, {x}) = {got}, std {want}");
+        }
+        assert!(fm::atan2(y, f32::NAN).is_nan() && fm::atan2(f32::NAN, y).is_nan());
+    }
+}
+
+#[test]
+fn asin_acos_absolute_error() {
+    let xs = || sweep(-1.0, 1.0, 2_000_000);
+    let e = max_abs_err(xs(), fm::asin, f64::asin);
+    assert!(e <= 2.5e-7, "asin: {e:e}");
+    let e = max_abs_err(xs(), fm::acos, f64::acos);
+    assert!(e <= 3.5e-7, "acos: {e:e}");
+    // relative accuracy where the values are small
+    let e = max_rel_err(sweep(1e-6, 0.01, 100_000), fm::asin, f64::asin);
+    assert!(e <= 3e-7, "asin near 0: {e:e}");
+    let near_one = || sweep(0.999, 1.0, 100_000).filter(|x| *x < 1.0);
+    let e = max_rel_err(near_one(), fm::acos, f64::acos);
+    assert!(e <= 3e-7, "acos near 1: {e:e}");
+    assert_eq!(fm::asin(1.0), std::f32::consts::FRAC_PI_2);
+    assert_eq!(fm::asin(-1.0), -std::f32::consts::FRAC_PI_2);
+    assert_eq!(fm::acos(1.0), 0.0);
+    assert_eq!(fm::acos(-1.0), std::f32::consts::PI);
+    assert!(same(fm::asin(-0.0), -0.0));
+    for x in [1.0001, -2.0, f32::INFINITY, f32::NAN] {
+        assert!(fm::asin(x).is_nan() && fm::acos(x).is_nan(), "{x}");
+    }
+}

@@ -28,17 +28,17 @@ fn angles_and_trigonometry() {
     assert_eq!(m::sin(f32::INFINITY), 0.0);
     assert_eq!(m::cos(f32::NEG_INFINITY), 1.0);
     assert_eq!(m::tan(f32::INFINITY), 0.0);
-    assert_close!(m::asin(0.5), FRAC_PI_6, 1e-7);
-    assert_close!(m::asin(2.0), FRAC_PI_2, 1e-7);
-    assert_close!(m::acos(-3.0), PI, 1e-7);
-    assert_close!(m::acos(0.5), PI / 3.0, 1e-7);
-    assert_close!(m::atan(1.0), FRAC_PI_4, 1e-7);
-    assert_close!(m::atan(f32::INFINITY), FRAC_PI_2, 1e-7);
+    assert_close!(m::asin(0.5), FRAC_PI_6, 3e-7);
+    assert_close!(m::asin(2.0), FRAC_PI_2, 3e-7);
+    assert_close!(m::acos(-3.0), PI, 3e-7);
+    assert_close!(m::acos(0.5), PI / 3.0, 3e-7);
+    assert_close!(m::atan(1.0), FRAC_PI_4, 3e-7);
+    assert_close!(m::atan(f32::INFINITY), FRAC_PI_2, 3e-7);
     // y first
-    assert_close!(m::atan2(1.0, 0.0), FRAC_PI_2, 1e-7);
-    assert_close!(m::atan2(0.0, -1.0), PI, 1e-7);
-    assert_close!(m::atan2(-1.0, 0.0), -FRAC_PI_2, 1e-7);
-    assert_close!(m::atan2(1.0, 1.0), FRAC_PI_4, 1e-7);
+    assert_close!(m::atan2(1.0, 0.0), FRAC_PI_2, 3e-7);
+    assert_close!(m::atan2(0.0, -1.0), PI, 3e-7);
+    assert_close!(m::atan2(-1.0, 0.0), -FRAC_PI_2, 3e-7);
+    assert_close!(m::atan2(1.0, 1.0), FRAC_PI_4, 3e-7);
     assert_eq!(m::atan2(0.0, 0.0), 0.0);
 }
 
@@ -207,7 +207,13 @@ fn step_and_smoothstep() {
     // reversed edges: a step at the first one
     assert_eq!(m::smoothstep(2.0, 1.0, 1.5), 0.0);
     assert_eq!(m::smoothstep(2.0, 1.0, 2.0), 1.0);
-    assert_eq!(m::smoothstep(f32::NEG_INFINITY, f32::INFINITY, 0.0), 0.0);
+    assert_eq!(m::smoothstep(f32::NEG_INFINITY, f32::INFINITY, 0.0), 0.5);
+    assert_eq!(
+        m::smoothstep(f32::NEG_INFINITY, 5.0, f32::NEG_INFINITY),
+        0.0
+    );
+    assert_eq!(m::smoothstep(0.0, f32::INFINITY, f32::INFINITY), 1.0);
+    assert_eq!(m::smoothstep(0.0, f32::INFINITY, 1e30), 0.0);
     // monotonic and symmetric: s(x) + s(1 − x) = 1
     let mut last = 0.0;
     for i in 0..=1000 {

@@ -16,11 +16,25 @@
 //! | [`exp2`] | the same with `r = x - round(x)` exact | relative error ≤ 2e-7 |
 //! | [`log`], [`log2`] | `x = 2^e·m`, m in [√½, √2), `ln m = 2·atanh(s)` with `s = (m-1)/(m+1)`, odd series to s^9 | relative error ≤ 3e-7; absolute ≤ 1e-7 (log) and 1.5e-7 (log2) on [½, 2] |
 //! | [`pow`] | `exp2(y·log2|x|)` with sign and special-case fix-ups | relative error ≤ 3e-7·(1 + \|y·log2 x\|) |
+//! | [`atan`], [`atan2`] | reduce to a ratio z in [0, 1], then to \|u\| ≤ tan(π/12) by atan z = π/6 + atan((√3·z − 1)/(z + √3)), odd Taylor series to u^11; octant fix-ups | relative error ≤ 3e-7 |
+//! | [`asin`], [`acos`] | `atan2(x, √((1−x)(1+x)))` and `atan2(√((1−x)(1+x)), x)` | absolute error ≤ 2.5e-7 (asin), 3.5e-7 (acos, whose values reach π) |
 //!
 //! Special values follow IEEE / `std` unless a function's doc says otherwise: NaN in gives NaN
 //! out, infinities give the limit. Subnormal inputs and outputs are handled (not flushed).
 //! Beyond |x| = 1e5 [`sin`] and [`cos`] lose accuracy gradually (the f32 input itself is
 //! then only known to within 0.008), but stay in [-1, 1].
+
+// How this file (and the other shadeops written for lane loops) keeps loops vectorizable:
+// - public functions are #[inline(always)]: a lane loop only vectorizes when every call in it
+//   is inlined, and LLVM's inliner turns down bodies of this size once a caller has several
+//   call sites;
+// - conditions are combined with `&` and `|`, not `&&` and `||`: short-circuit operators are
+//   control flow, and LLVM may then sink a computation under a branch and keep the loop scalar;
+// - choices are `select`s of values that are all computed.
+// Checked (rustc 1.95, baseline x86_64, release) by compiling `for l in 0..8 { out[l] = f(x[l]) }`
+// for the functions here, in math, noise and random, and reading the assembly: packed SSE
+// operations, no calls, no branches. LLVM's choices can change with the compiler version, so
+// a benchmark of the generated shaders is the real check.
 
 /// `if c { a } else { b }` on floats; LLVM turns it into a select (a blend when vectorized).
 #[inline(always)]
@@ -49,26 +63,26 @@ fn rint_to_i32(x: f32) -> i32 {
 }
 
 /// Largest integer ≤ x. Exact; keeps -0.0, NaN and infinities.
-#[inline]
+#[inline(always)]
 pub fn floor(x: f32) -> f32 {
     let r = rint(x);
     (r - select(r > x, 1.0, 0.0)).copysign(x)
 }
 
 /// Smallest integer ≥ x. Exact; `ceil(-0.5)` is -0.0 as in `std`.
-#[inline]
+#[inline(always)]
 pub fn ceil(x: f32) -> f32 {
     -floor(-x)
 }
 
 /// x with its fractional part removed (rounded toward zero). Exact.
-#[inline]
+#[inline(always)]
 pub fn trunc(x: f32) -> f32 {
     floor(x.abs()).copysign(x)
 }
 
 /// Nearest integer, halves rounded away from zero (as C `roundf` and `f32::round`). Exact.
-#[inline]
+#[inline(always)]
 pub fn round(x: f32) -> f32 {
     let t = trunc(x);
     // The final copysign keeps the sign of a zero result: round(-0.3) = -0.0.
@@ -80,7 +94,7 @@ const BELOW_ONE: f32 = 0.999_999_94;
 
 /// `x - floor(x)`, in [0, 1). Where that difference rounds to 1 (x a tiny negative number) the
 /// result is the largest float below 1. `fract(±inf)` is 0; NaN gives NaN.
-#[inline]
+#[inline(always)]
 pub fn fract(x: f32) -> f32 {
     let d = x - floor(x);
     let d = select(d > BELOW_ONE, BELOW_ONE, d);
@@ -139,7 +153,7 @@ fn negate_if_bit1(v: f32, q: u32) -> f32 {
 }
 
 /// sin and cos of x (radians) with one shared range reduction. ±inf and NaN give NaN.
-#[inline]
+#[inline(always)]
 pub fn sincos(x: f32) -> (f32, f32) {
     let (r, q) = reduce_half_pi(x);
     let (s, c) = (sin_poly(r), cos_poly(r));
@@ -152,13 +166,13 @@ pub fn sincos(x: f32) -> (f32, f32) {
 }
 
 /// Sine of x (radians). See [`sincos`].
-#[inline]
+#[inline(always)]
 pub fn sin(x: f32) -> f32 {
     sincos(x).0
 }
 
 /// Cosine of x (radians). See [`sincos`].
-#[inline]
+#[inline(always)]
 pub fn cos(x: f32) -> f32 {
     sincos(x).1
 }
@@ -192,7 +206,7 @@ fn exp_poly(r: f32) -> f32 {
 }
 
 /// e^x. Overflows to +inf above 88.72; subnormal below -87.34, and 0 below -103.97.
-#[inline]
+#[inline(always)]
 pub fn exp(x: f32) -> f32 {
     let x = x.clamp(-104.0, 89.0);
     let k = rint(x * LOG2_E);
@@ -213,7 +227,7 @@ fn exp2_poly(r: f32) -> f32 {
 }
 
 /// 2^x. Overflows to +inf from 128 on; 0 below -150.
-#[inline]
+#[inline(always)]
 pub fn exp2(x: f32) -> f32 {
     let x = x.clamp(-151.0, 129.0);
     let k = rint(x);
@@ -251,18 +265,18 @@ fn log_parts(x: f32) -> (f32, f32) {
 fn log_specials(x: f32, r: f32) -> f32 {
     let r = select(x == f32::INFINITY, f32::INFINITY, r);
     let r = select(x == 0.0, f32::NEG_INFINITY, r);
-    select(x < 0.0 || x.is_nan(), f32::NAN, r)
+    select((x < 0.0) | x.is_nan(), f32::NAN, r)
 }
 
 /// Natural logarithm.
-#[inline]
+#[inline(always)]
 pub fn log(x: f32) -> f32 {
     let (e, ln_m) = log_parts(x);
     log_specials(x, e * LN2_HI + (ln_m + e * LN2_LO))
 }
 
 /// Base-2 logarithm.
-#[inline]
+#[inline(always)]
 pub fn log2(x: f32) -> f32 {
     let (e, ln_m) = log_parts(x);
     log_specials(x, e + ln_m * LOG2_E)
@@ -273,14 +287,76 @@ pub fn log2(x: f32) -> f32 {
 /// - `pow(-1, ±inf) = 1`;
 /// - a finite negative base with a non-integer exponent gives NaN; with an integer exponent
 ///   the result is |x|^y, negated for odd y (also for x = -0.0 and x = -inf).
-#[inline]
+#[inline(always)]
 pub fn pow(x: f32, y: f32) -> f32 {
     let r = exp2(y * log2(x.abs()));
     let y_int = floor(y) == y; // infinities count as (even) integers
     let half = y * 0.5;
-    let y_odd = y_int && floor(half) != half;
-    let r = select(x < 0.0 && x.is_finite() && !y_int, f32::NAN, r);
-    let r = select(x.is_sign_negative() && y_odd, -r, r);
-    let r = select(x.abs() == 1.0 && y.is_infinite(), 1.0, r);
-    select(y == 0.0 || x == 1.0, 1.0, r)
+    let y_odd = y_int & (floor(half) != half);
+    let r = select((x < 0.0) & x.is_finite() & !y_int, f32::NAN, r);
+    let r = select(x.is_sign_negative() & y_odd, -r, r);
+    let r = select((x.abs() == 1.0) & y.is_infinite(), 1.0, r);
+    select((y == 0.0) | (x == 1.0), 1.0, r)
+}
+
+/// tan(π/12) = 2 − √3.
+const TAN_PI_12: f32 = 0.267_949_2;
+const SQRT_3: f32 = 1.732_050_8;
+
+/// atan z for z in [0, 1] (or NaN).
+#[inline(always)]
+fn atan_unit(z: f32) -> f32 {
+    let big = z > TAN_PI_12;
+    let u = select(big, (z * SQRT_3 - 1.0) / (z + SQRT_3), z);
+    let u2 = u * u;
+    // atan u = u − u³/3 + u⁵/5 − …; |u| ≤ 0.268, so u^11 is the last term needed
+    let p = -1.0 / 11.0;
+    let p = 1.0 / 9.0 + u2 * p;
+    let p = -1.0 / 7.0 + u2 * p;
+    let p = 0.2 + u2 * p;
+    let p = -1.0 / 3.0 + u2 * p;
+    let r = u + u * u2 * p;
+    select(big, core::f32::consts::FRAC_PI_6 + r, r)
+}
+
+/// Arc tangent, in [-π/2, π/2]; `atan(±inf) = ±π/2`.
+#[inline(always)]
+pub fn atan(x: f32) -> f32 {
+    let a = x.abs();
+    let inv = a > 1.0;
+    // min(a, 1)/max(a, 1), always divided: a select of 1/a and a (which LLVM also makes of
+    // selects of 1 and a) gets turned into a branch around the division, which stops
+    // vectorization. min and max drop a NaN, so NaN is put back at the end.
+    let r = atan_unit(a.min(1.0) / a.max(1.0));
+    let r = select(inv, FRAC_PI_2 - r, r).copysign(x);
+    select(x.is_nan(), x, r)
+}
+
+/// The angle of the point (x, y), in [-π, π] (C `atan2`, **y first**). Follows IEEE for
+/// zeros and infinities: `atan2(±0, +0) = ±0`, `atan2(±0, −0) = ±π`,
+/// `atan2(±inf, ±inf) = ±π/4` or `±3π/4`; NaN in either gives NaN.
+#[inline(always)]
+pub fn atan2(y: f32, x: f32) -> f32 {
+    let (ax, ay) = (x.abs(), y.abs());
+    let steep = ay > ax;
+    let (lo, hi) = (select(steep, ax, ay), select(steep, ay, ax));
+    let z = lo / hi;
+    let z = select(hi == 0.0, 0.0, z); // both zero
+    let z = select(lo.is_infinite(), 1.0, z); // both infinite
+    let r = atan_unit(z);
+    let r = select(steep, FRAC_PI_2 - r, r);
+    let r = select(x.is_sign_negative(), core::f32::consts::PI - r, r);
+    select(x.is_nan() | y.is_nan(), f32::NAN, r.copysign(y))
+}
+
+/// Arc sine, in [-π/2, π/2]; NaN outside [-1, 1] (as `std`).
+#[inline(always)]
+pub fn asin(x: f32) -> f32 {
+    atan2(x, ((1.0 - x) * (1.0 + x)).sqrt())
+}
+
+/// Arc cosine, in [0, π]; NaN outside [-1, 1] (as `std`).
+#[inline(always)]
+pub fn acos(x: f32) -> f32 {
+    atan2(((1.0 - x) * (1.0 + x)).sqrt(), x)
 }

@@ -75,79 +75,79 @@ fn periods(p: [f32; 4]) -> [f32; 4] {
 }
 
 /// 1-D gradient noise in [0, 1].
-#[inline]
+#[inline(always)]
 pub fn noise1(x: f32) -> f32 {
     perlin::unsigned::<1, 1>([x, 0.0, 0.0, 0.0], [0.0; 4])[0]
 }
 
 /// 2-D gradient noise in [0, 1].
-#[inline]
+#[inline(always)]
 pub fn noise2(x: f32, y: f32) -> f32 {
     perlin::unsigned::<2, 1>([x, y, 0.0, 0.0], [0.0; 4])[0]
 }
 
 /// 3-D gradient noise in [0, 1].
-#[inline]
+#[inline(always)]
 pub fn noise3(p: Vec3) -> f32 {
     perlin::unsigned::<3, 1>(p4(p, 0.0), [0.0; 4])[0]
 }
 
 /// 4-D gradient noise in [0, 1] (`noise(point, float)`).
-#[inline]
+#[inline(always)]
 pub fn noise4(p: Vec3, t: f32) -> f32 {
     perlin::unsigned::<4, 1>(p4(p, t), [0.0; 4])[0]
 }
 
 /// 1-D gradient noise, three independent channels, each in [0, 1].
-#[inline]
+#[inline(always)]
 pub fn vnoise1(x: f32) -> Vec3 {
     v3(perlin::unsigned::<1, 3>([x, 0.0, 0.0, 0.0], [0.0; 4]))
 }
 
 /// 2-D gradient noise, three independent channels.
-#[inline]
+#[inline(always)]
 pub fn vnoise2(x: f32, y: f32) -> Vec3 {
     v3(perlin::unsigned::<2, 3>([x, y, 0.0, 0.0], [0.0; 4]))
 }
 
 /// 3-D gradient noise, three independent channels.
-#[inline]
+#[inline(always)]
 pub fn vnoise3(p: Vec3) -> Vec3 {
     v3(perlin::unsigned::<3, 3>(p4(p, 0.0), [0.0; 4]))
 }
 
 /// 4-D gradient noise, three independent channels.
-#[inline]
+#[inline(always)]
 pub fn vnoise4(p: Vec3, t: f32) -> Vec3 {
     v3(perlin::unsigned::<4, 3>(p4(p, t), [0.0; 4]))
 }
 
 /// Periodic 1-D noise: `pnoise1(x + px, px) == pnoise1(x, px)` for integer px.
-#[inline]
+#[inline(always)]
 pub fn pnoise1(x: f32, px: f32) -> f32 {
     perlin::unsigned::<1, 1>([x, 0.0, 0.0, 0.0], periods([px, 0.0, 0.0, 0.0]))[0]
 }
 
 /// Periodic 2-D noise with periods (px, py).
-#[inline]
+#[inline(always)]
 pub fn pnoise2(x: f32, y: f32, px: f32, py: f32) -> f32 {
     perlin::unsigned::<2, 1>([x, y, 0.0, 0.0], periods([px, py, 0.0, 0.0]))[0]
 }
 
 /// Periodic 3-D noise with a period per axis.
-#[inline]
+#[inline(always)]
 pub fn pnoise3(p: Vec3, period: Vec3) -> f32 {
     perlin::unsigned::<3, 1>(p4(p, 0.0), periods(p4(period, 0.0)))[0]
 }
 
 /// Periodic 4-D noise with periods for p and for t.
-#[inline]
+#[inline(always)]
 pub fn pnoise4(p: Vec3, t: f32, period: Vec3, tperiod: f32) -> f32 {
     perlin::unsigned::<4, 1>(p4(p, t), periods(p4(period, tperiod)))[0]
 }
 
 /// Periodic 1-D noise, three channels.
-#[inline]
+#[inline(always)]
 pub fn vpnoise1(x: f32, px: f32) -> Vec3 {
     v3(perlin::unsigned::<1, 3>(
         [x, 0.0, 0.0, 0.0],
@@ -156,7 +156,7 @@ pub fn vpnoise1(x: f32, px: f32) -> Vec3 {
 }
 
 /// Periodic 2-D noise, three channels.
-#[inline]
+#[inline(always)]
 pub fn vpnoise2(x: f32, y: f32, px: f32, py: f32) -> Vec3 {
     v3(perlin::unsigned::<2, 3>(
         [x, y, 0.0, 0.0],
@@ -165,7 +165,7 @@ pub fn vpnoise2(x: f32, y: f32, px: f32, py: f32) -> Vec3 {
 }
 
 /// Periodic 3-D noise, three channels.
-#[inline]
+#[inline(always)]
 pub fn vpnoise3(p: Vec3, period: Vec3) -> Vec3 {
     v3(perlin::unsigned::<3, 3>(
         p4(p, 0.0),
@@ -174,7 +174,7 @@ pub fn vpnoise3(p: Vec3, period: Vec3) -> Vec3 {
 }
 
 /// Periodic 4-D noise, three channels.
-#[inline]
+#[inline(always)]
 pub fn vpnoise4(p: Vec3, t: f32, period: Vec3, tperiod: f32) -> Vec3 {
     v3(perlin::unsigned::<4, 3>(
         p4(p, t),
@@ -183,49 +183,49 @@ pub fn vpnoise4(p: Vec3, t: f32, period: Vec3, tperiod: f32) -> Vec3 {
 }
 
 /// 1-D cell noise in [0, 1), constant on [n, n + 1).
-#[inline]
+#[inline(always)]
 pub fn cellnoise1(x: f32) -> f32 {
     cell::cell::<1, 1>([x, 0.0, 0.0, 0.0])[0]
 }
 
 /// 2-D cell noise in [0, 1).
-#[inline]
+#[inline(always)]
 pub fn cellnoise2(x: f32, y: f32) -> f32 {
     cell::cell::<2, 1>([x, y, 0.0, 0.0])[0]
 }
 
 /// 3-D cell noise in [0, 1).
-#[inline]
+#[inline(always)]
 pub fn cellnoise3(p: Vec3) -> f32 {
     cell::cell::<3, 1>(p4(p, 0.0))[0]
 }
 
 /// 4-D cell noise in [0, 1).
-#[inline]
+#[inline(always)]
 pub fn cellnoise4(p: Vec3, t: f32) -> f32 {
     cell::cell::<4, 1>(p4(p, t))[0]
 }
 
 /// 1-D cell noise, three independent channels in [0, 1).
-#[inline]
+#[inline(always)]
 pub fn vcellnoise1(x: f32) -> Vec3 {
     v3(cell::cell::<1, 3>([x, 0.0, 0.0, 0.0]))
 }
 
 /// 2-D cell noise, three channels.
-#[inline]
+#[inline(always)]
 pub fn vcellnoise2(x: f32, y: f32) -> Vec3 {
     v3(cell::cell::<2, 3>([x, y, 0.0, 0.0]))
 }
 
 /// 3-D cell noise, three channels.
-#[inline]
+#[inline(always)]
 pub fn vcellnoise3(p: Vec3) -> Vec3 {
     v3(cell::cell::<3, 3>(p4(p, 0.0)))
 }
 
 /// 4-D cell noise, three channels.
-#[inline]
+#[inline(always)]
 pub fn vcellnoise4(p: Vec3, t: f32) -> Vec3 {
     v3(cell::cell::<4, 3>(p4(p, t)))
 }

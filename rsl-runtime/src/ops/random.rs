@@ -23,7 +23,7 @@ use glam::Vec3;
 const SALT: [u32; 4] = [0x2C1B_3C6D, 0x297A_2D39, 0xCB6B_1E4F, 0x5F35_6495];
 
 /// The 32-bit hash behind every random value here.
-#[inline]
+#[inline(always)]
 fn hash3(seed: u32, point_index: u32, call_site: u32) -> u32 {
     let h = mix(seed ^ SALT[0]);
     let h = mix(h ^ call_site);
@@ -31,14 +31,14 @@ fn hash3(seed: u32, point_index: u32, call_site: u32) -> u32 {
 }
 
 /// A uniform float in [0, 1) for `random()` at one point (see the module docs).
-#[inline]
+#[inline(always)]
 pub fn random_at(seed: u32, point_index: u32, call_site: u32) -> f32 {
     unit_float(hash3(seed, point_index, call_site))
 }
 
 /// Three independent uniform values in [0, 1) for `color random()` / `point random()`.
 /// Its x component equals [`random_at`] with the same arguments.
-#[inline]
+#[inline(always)]
 pub fn vrandom_at(seed: u32, point_index: u32, call_site: u32) -> Vec3 {
     let h = hash3(seed, point_index, call_site);
     Vec3::new(
@@ -68,20 +68,20 @@ impl Rng {
     }
 
     /// The next 32 random bits. The stream repeats after 2^32 values.
-    #[inline]
+    #[inline(always)]
     pub fn next_u32(&mut self) -> u32 {
         self.counter = self.counter.wrapping_add(1);
         mix(self.key ^ mix(self.counter))
     }
 
     /// The next uniform float in [0, 1).
-    #[inline]
+    #[inline(always)]
     pub fn next_f32(&mut self) -> f32 {
         unit_float(self.next_u32())
     }
 
     /// The next three uniform floats in [0, 1), as x, y, z.
-    #[inline]
+    #[inline(always)]
     pub fn next_vec3(&mut self) -> Vec3 {
         let x = self.next_f32();
         let y = self.next_f32();

@@ -59,7 +59,7 @@ impl Filter {
     }
 
     /// K(z): the integral of the kernel from −1 to z, for z in [−1, 1].
-    #[inline]
+    #[inline(always)]
     fn cumulative(self, z: f32) -> f32 {
         match self {
             Filter::Box => 0.5 * (1.0 + z),
@@ -87,7 +87,7 @@ const HALF_INV_ERF_SQRT2: f32 = 0.523_834_6;
 /// The error function by Abramowitz & Stegun 7.1.28, 1 − (1 + a1·x + … + a6·x⁶)^−16 for
 /// x ≥ 0 (absolute error ≤ 3e-7), extended to negative x by oddness. It is exactly 0 at 0,
 /// which keeps filterstep exactly ½ at the edge.
-#[inline]
+#[inline(always)]
 fn erf(x: f32) -> f32 {
     let a = x.abs();
     let p = 0.000_276_567_2 + a * 0.000_043_063_8;
@@ -104,7 +104,7 @@ fn erf(x: f32) -> f32 {
 
 /// The step at `edge` filtered over [x − width/2, x + width/2] (see the module docs). NaN in
 /// any argument gives NaN.
-#[inline]
+#[inline(always)]
 pub fn filterstep(edge: f32, x: f32, width: f32, filter: Filter) -> f32 {
     let half = 0.5 * width.abs();
     // x == edge also covers both being the same infinity, where x - edge is NaN
@@ -114,13 +114,13 @@ pub fn filterstep(edge: f32, x: f32, width: f32, filter: Filter) -> f32 {
     // exactly 0 and 1 outside the support (erf's approximation error would show there)
     let k = select(z >= 1.0, 1.0, select(z <= -1.0, 0.0, filter.cumulative(z)));
     let r = select(half == 0.0, super::step(edge, x), k);
-    select(edge.is_nan() || x.is_nan() || width.is_nan(), f32::NAN, r)
+    select(edge.is_nan() | x.is_nan() | width.is_nan(), f32::NAN, r)
 }
 
 /// The two-value form `filterstep(edge, s1, s2)`: the step filtered over the interval between
 /// s1 and s2, i.e. centred at (s1 + s2)/2 with width |s2 − s1|. An interval with both ends at
 /// the same infinity is a point there; one from −inf to +inf is centred at 0.
-#[inline]
+#[inline(always)]
 pub fn filterstep_range(edge: f32, s1: f32, s2: f32, filter: Filter) -> f32 {
     let mid = 0.5 * s1 + 0.5 * s2;
     let width = s2 - s1;
@@ -130,5 +130,5 @@ pub fn filterstep_range(edge: f32, s1: f32, s2: f32, filter: Filter) -> f32 {
         select(width.is_nan(), 0.0, width),
         filter,
     );
-    select(s1.is_nan() || s2.is_nan(), f32::NAN, r)
+    select(s1.is_nan() | s2.is_nan(), f32::NAN, r)
 }

@@ -38,7 +38,7 @@ fn axis(x: f32, period: f32, mul: u32) -> Axis {
     let periodic = period >= 1.0;
     let c0 = select(periodic, wrapped, cell);
     let c1 = c0 + 1.0;
-    let c1 = select(periodic && c1 >= period, 0.0, c1);
+    let c1 = select(periodic & (c1 >= period), 0.0, c1);
     Axis {
         lo: lattice_id(c0).wrapping_mul(mul),
         hi: lattice_id(c1).wrapping_mul(mul),
@@ -86,7 +86,7 @@ fn grad<const D: usize>(h: u32, c: usize, d: [f32; 4]) -> f32 {
         3 => {
             let b = (h >> (28 - 4 * c as u32)) & 15;
             let u = select(b < 8, x, y);
-            let v = select(b < 4, y, select(b == 12 || b == 14, x, z));
+            let v = select(b < 4, y, select((b == 12) | (b == 14), x, z));
             flip(u, b, 1) + flip(v, b, 2)
         }
         _ => {
