@@ -26,7 +26,7 @@
 //! [`fastmath`](super::fastmath) versions, which vectorize in lane loops: `sin`, `cos`, `tan`
 //! (absolute error ≤ 2e-7 for sin and cos on |x| ≤ 1e5), `asin`, `acos`, `atan`, `atan2`
 //! (≤ 3.5e-7), `exp`, `log` (relative ≤ 3e-7), `pow` (relative about 3e-7·(1 + |y·log2 x|)),
-//! and `floor`, `ceil`, `round`, `modulo` (exact rounding). `sqrt` and `abs` compile to single
+//! `floor`, `ceil` and `round` (exact) and `modulo`. `sqrt` and `abs` compile to single
 //! instructions.
 
 use super::fastmath as fm;
