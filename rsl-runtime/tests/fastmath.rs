@@ -80,10 +80,7 @@ fn fract_is_in_unit_interval() {
         assert!((0.0..1.0).contains(&f), "fract({x:e}) = {f}");
         if x.is_finite() {
             let want = x - x.floor();
-            assert!(
-                f == want || (want == 1.0 && f == 0.999_999_94),
-                "fract({x:e})"
-            );
+            assert!(f == want || (want == 1.0 && f == 0.999_999_94), "fract({x:e})");
         } else {
             assert_eq!(f, 0.0);
         }
@@ -94,8 +91,7 @@ fn fract_is_in_unit_interval() {
 
 /// Largest absolute error of `f` against `reference` over `xs`.
 fn max_abs_err(xs: impl Iterator<Item = f32>, f: fn(f32) -> f32, reference: fn(f64) -> f64) -> f64 {
-    xs.map(|x| (f(x) as f64 - reference(x as f64)).abs())
-        .fold(0.0, f64::max)
+    xs.map(|x| (f(x) as f64 - reference(x as f64)).abs()).fold(0.0, f64::max)
 }
 
 fn sweep(lo: f32, hi: f32, n: usize) -> impl Iterator<Item = f32> {
@@ -108,10 +104,9 @@ fn sin_cos_absolute_error() {
     let mid = || sweep(-1e4, 1e4, 1_000_000);
     let mut bits = Bits(7);
     let wide: Vec<f32> = (0..300_000).map(|_| bits.uniform(-1e5, 1e5)).collect();
-    for (name, f, r) in [
-        ("sin", fm::sin as fn(f32) -> f32, f64::sin as fn(f64) -> f64),
-        ("cos", fm::cos, f64::cos),
-    ] {
+    for (name, f, r) in
+        [("sin", fm::sin as fn(f32) -> f32, f64::sin as fn(f64) -> f64), ("cos", fm::cos, f64::cos)]
+    {
         let e1 = max_abs_err(small(), f, r);
         let e2 = max_abs_err(mid(), f, r);
         let e3 = max_abs_err(wide.iter().copied(), f, r);
@@ -119,10 +114,7 @@ fn sin_cos_absolute_error() {
         assert!(e2 <= 2e-7, "{name} on [-1e4,1e4]: {e2:e}");
         assert!(e3 <= 2e-7, "{name} on [-1e5,1e5]: {e3:e}");
         let e4 = max_abs_err([-1e5f32, 1e5, -102_900.0, 102_900.0].into_iter(), f, r);
-        assert!(
-            e4 <= 2e-7,
-            "{name} at the ends of the accurate range: {e4:e}"
-        );
+        assert!(e4 <= 2e-7, "{name} at the ends of the accurate range: {e4:e}");
     }
 }
 
@@ -272,18 +264,9 @@ fn pow_relative_error_in_shading_ranges() {
         let t = (y as f64 * (x as f64).log2()).abs();
         assert!(rel <= 3e-7 * (1.0 + t), "pow({x}, {y}): {rel:e}");
     }
-    for (x, y) in [
-        (2.0f32, 0.5f32),
-        (0.5, 2.2),
-        (10.0, 3.0),
-        (0.9, 100.0),
-        (3.0, -2.0),
-    ] {
+    for (x, y) in [(2.0f32, 0.5f32), (0.5, 2.2), (10.0, 3.0), (0.9, 100.0), (3.0, -2.0)] {
         let want = (x as f64).powf(y as f64);
-        assert!(
-            ((fm::pow(x, y) as f64 - want) / want).abs() <= 2e-6,
-            "pow({x},{y})"
-        );
+        assert!(((fm::pow(x, y) as f64 - want) / want).abs() <= 2e-6, "pow({x},{y})");
     }
 }
 
@@ -337,11 +320,7 @@ fn atan_relative_error() {
     let mut bits = Bits(13);
     let mut xs: Vec<f32> = sweep(-20.0, 20.0, 1_000_000).collect();
     xs.extend((0..300_000).map(|_| f32::from_bits(bits.next() & 0xFF7F_FFFF)));
-    let e = max_rel_err(
-        xs.iter().copied().filter(|x| *x != 0.0),
-        fm::atan,
-        f64::atan,
-    );
+    let e = max_rel_err(xs.iter().copied().filter(|x| *x != 0.0), fm::atan, f64::atan);
     assert!(e <= 3e-7, "atan: {e:e}");
     assert!(same(fm::atan(0.0), 0.0) && same(fm::atan(-0.0), -0.0));
     assert_eq!(fm::atan(f32::INFINITY), std::f32::consts::FRAC_PI_2);
@@ -361,9 +340,7 @@ fn atan2_error_and_quadrants() {
     }
     assert!(worst <= 3e-7, "atan2: {worst:e}");
     let inf = f32::INFINITY;
-    let cases = [
-        0.0, -0.0, 1.0, -1.0, 1e-45, -1e-45, 3e38, -3e38, inf, -inf, 0.5, -2.0,
-    ];
+    let cases = [0.0, -0.0, 1.0, -1.0, 1e-45, -1e-45, 3e38, -3e38, inf, -inf, 0.5, -2.0];
     for y in cases {
         for x in cases {
             let (got, want) = (fm::atan2(y, x), y.atan2(x));

@@ -121,10 +121,7 @@ fn modulo_stays_in_range_and_matches_f64() {
             // allow for the rounding of a and of b·q, and the wrap at b itself
             let tol = 2.5e-7 * a.abs().max(b.abs()) as f64;
             let diff = (r as f64 - want).abs();
-            assert!(
-                diff <= tol || (b64.abs() - diff).abs() <= tol,
-                "mod({a}, {b})"
-            );
+            assert!(diff <= tol || (b64.abs() - diff).abs() <= tol, "mod({a}, {b})");
         }
     }
 }
@@ -162,17 +159,10 @@ fn min_max_clamp() {
     let b = Vec3::new(0.0, 5.0, 3.5);
     assert_eq!(m::vmin(a, b), Vec3::new(0.0, -2.0, 3.0));
     assert_eq!(m::vmax(a, b), Vec3::new(1.0, 5.0, 3.5));
-    let c = m::vclamp(
-        Vec3::new(-1.0, 0.5, 9.0),
-        Vec3::ZERO,
-        Vec3::new(1.0, 1.0, 2.0),
-    );
+    let c = m::vclamp(Vec3::new(-1.0, 0.5, 9.0), Vec3::ZERO, Vec3::new(1.0, 1.0, 2.0));
     assert_eq!(c, Vec3::new(0.0, 0.5, 2.0));
     // lo > hi in one component must not panic (glam's Vec3::clamp asserts)
-    assert_eq!(
-        m::vclamp(Vec3::ONE, Vec3::splat(2.0), Vec3::ZERO),
-        Vec3::ZERO
-    );
+    assert_eq!(m::vclamp(Vec3::ONE, Vec3::splat(2.0), Vec3::ZERO), Vec3::ZERO);
 }
 
 #[test]
@@ -208,10 +198,7 @@ fn step_and_smoothstep() {
     assert_eq!(m::smoothstep(2.0, 1.0, 1.5), 0.0);
     assert_eq!(m::smoothstep(2.0, 1.0, 2.0), 1.0);
     assert_eq!(m::smoothstep(f32::NEG_INFINITY, f32::INFINITY, 0.0), 0.5);
-    assert_eq!(
-        m::smoothstep(f32::NEG_INFINITY, 5.0, f32::NEG_INFINITY),
-        0.0
-    );
+    assert_eq!(m::smoothstep(f32::NEG_INFINITY, 5.0, f32::NEG_INFINITY), 0.0);
     assert_eq!(m::smoothstep(0.0, f32::INFINITY, f32::INFINITY), 1.0);
     assert_eq!(m::smoothstep(0.0, f32::INFINITY, 1e30), 0.0);
     // monotonic and symmetric: s(x) + s(1 − x) = 1
@@ -291,10 +278,7 @@ fn no_nan_from_non_nan_input_and_nan_propagates() {
     }
     for (name, f) in BINARY {
         for a in SPECIAL {
-            assert!(
-                f(a, f32::NAN).is_nan() && f(f32::NAN, a).is_nan(),
-                "{name} NaN, {a}"
-            );
+            assert!(f(a, f32::NAN).is_nan() && f(f32::NAN, a).is_nan(), "{name} NaN, {a}");
             for b in SPECIAL {
                 assert!(!f(a, b).is_nan(), "{name}({a}, {b})");
             }
@@ -303,10 +287,7 @@ fn no_nan_from_non_nan_input_and_nan_propagates() {
     for (name, f) in TERNARY {
         for a in SPECIAL {
             for b in SPECIAL {
-                assert!(
-                    f(a, b, f32::NAN).is_nan() && f(f32::NAN, a, b).is_nan(),
-                    "{name}"
-                );
+                assert!(f(a, b, f32::NAN).is_nan() && f(f32::NAN, a, b).is_nan(), "{name}");
                 for c in SPECIAL {
                     assert!(!f(a, b, c).is_nan(), "{name}({a}, {b}, {c})");
                 }
@@ -318,10 +299,7 @@ fn no_nan_from_non_nan_input_and_nan_propagates() {
             for c in SPECIAL {
                 assert!(!m::clamp(a, b, c).is_nan());
                 for filter in FILTERS {
-                    assert!(
-                        !m::filterstep(a, b, c, filter).is_nan(),
-                        "filterstep({a},{b},{c})"
-                    );
+                    assert!(!m::filterstep(a, b, c, filter).is_nan(), "filterstep({a},{b},{c})");
                     assert!(!m::filterstep_range(a, b, c, filter).is_nan());
                 }
             }
@@ -329,12 +307,7 @@ fn no_nan_from_non_nan_input_and_nan_propagates() {
     }
 }
 
-const FILTERS: [Filter; 4] = [
-    Filter::Box,
-    Filter::Triangle,
-    Filter::CatmullRom,
-    Filter::Gaussian,
-];
+const FILTERS: [Filter; 4] = [Filter::Box, Filter::Triangle, Filter::CatmullRom, Filter::Gaussian];
 
 #[test]
 fn filter_names() {
@@ -418,9 +391,8 @@ fn catmull_rom_kernel(u: f64) -> f64 {
 /// ∫ from lo to hi of f by Simpson's rule with n (even) panels.
 fn simpson(f: impl Fn(f64) -> f64, lo: f64, hi: f64, n: usize) -> f64 {
     let h = (hi - lo) / n as f64;
-    let inner: f64 = (1..n)
-        .map(|i| f(lo + i as f64 * h) * if i % 2 == 1 { 4.0 } else { 2.0 })
-        .sum();
+    let inner: f64 =
+        (1..n).map(|i| f(lo + i as f64 * h) * if i % 2 == 1 { 4.0 } else { 2.0 }).sum();
     (f(lo) + inner + f(hi)) * h / 3.0
 }
 
@@ -445,39 +417,21 @@ fn filterstep_catmull_rom_and_gaussian_match_integration() {
             want += simpson(catmull_rom_kernel, 1.0, u, 1000);
         }
         let got = m::filterstep(edge, x, w, Filter::CatmullRom) as f64;
-        assert!(
-            (got - want).abs() < 1e-6,
-            "catmull-rom at z = {z}: {got} vs {want}"
-        );
+        assert!((got - want).abs() < 1e-6, "catmull-rom at z = {z}: {got} vs {want}");
         let want = simpson(gauss, -1.0, z, 2000) / total_g;
         let got = m::filterstep(edge, x, w, Filter::Gaussian) as f64;
-        assert!(
-            (got - want).abs() < 1e-6,
-            "gaussian at z = {z}: {got} vs {want}"
-        );
+        assert!((got - want).abs() < 1e-6, "gaussian at z = {z}: {got} vs {want}");
     }
 }
 
 #[test]
 fn filterstep_catmull_rom_overshoot_and_monotonic_others() {
     // G(1) = 3/8 − 5/6 + 1 = 13/24: the step reaches 1/2 ± 13/24 at a quarter width off the edge
-    assert_close!(
-        m::filterstep(0.0, 0.25, 1.0, Filter::CatmullRom),
-        1.0 + 1.0 / 24.0,
-        1e-6
-    );
-    assert_close!(
-        m::filterstep(0.0, -0.25, 1.0, Filter::CatmullRom),
-        -1.0 / 24.0,
-        1e-6
-    );
+    assert_close!(m::filterstep(0.0, 0.25, 1.0, Filter::CatmullRom), 1.0 + 1.0 / 24.0, 1e-6);
+    assert_close!(m::filterstep(0.0, -0.25, 1.0, Filter::CatmullRom), -1.0 / 24.0, 1e-6);
     // at z = 1/4 (u = 1/2): 1/2 + 3/128 − 5/48 + 1/2
     let want = 0.5 + 3.0 / 128.0 - 5.0 / 48.0 + 0.5;
-    assert_close!(
-        m::filterstep(0.0, 0.125, 1.0, Filter::CatmullRom),
-        want,
-        1e-6
-    );
+    assert_close!(m::filterstep(0.0, 0.125, 1.0, Filter::CatmullRom), want, 1e-6);
     for f in [Filter::Box, Filter::Triangle, Filter::Gaussian] {
         let mut last = 0.0;
         for i in 0..=2000 {

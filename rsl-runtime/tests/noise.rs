@@ -28,18 +28,9 @@ fn float_noises() -> Vec<FloatNoise> {
         ("noise3", Box::new(|(p, _): P4| n::noise3(p))),
         ("noise4", Box::new(|(p, t): P4| n::noise4(p, t))),
         ("pnoise1", Box::new(|(p, _): P4| n::pnoise1(p.x, 501.0))),
-        (
-            "pnoise2",
-            Box::new(|(p, _): P4| n::pnoise2(p.x, p.y, 203.0, 307.0)),
-        ),
-        (
-            "pnoise3",
-            Box::new(|(p, _): P4| n::pnoise3(p, Vec3::new(32.0, 64.0, 96.0))),
-        ),
-        (
-            "pnoise4",
-            Box::new(|(p, t): P4| n::pnoise4(p, t, Vec3::splat(30.0), 20.0)),
-        ),
+        ("pnoise2", Box::new(|(p, _): P4| n::pnoise2(p.x, p.y, 203.0, 307.0))),
+        ("pnoise3", Box::new(|(p, _): P4| n::pnoise3(p, Vec3::new(32.0, 64.0, 96.0)))),
+        ("pnoise4", Box::new(|(p, t): P4| n::pnoise4(p, t, Vec3::splat(30.0), 20.0))),
     ]
 }
 
@@ -51,18 +42,9 @@ fn vector_noises() -> Vec<VectorNoise> {
         ("vnoise3", Box::new(|(p, _): P4| n::vnoise3(p))),
         ("vnoise4", Box::new(|(p, t): P4| n::vnoise4(p, t))),
         ("vpnoise1", Box::new(|(p, _): P4| n::vpnoise1(p.x, 501.0))),
-        (
-            "vpnoise2",
-            Box::new(|(p, _): P4| n::vpnoise2(p.x, p.y, 203.0, 307.0)),
-        ),
-        (
-            "vpnoise3",
-            Box::new(|(p, _): P4| n::vpnoise3(p, Vec3::new(32.0, 64.0, 96.0))),
-        ),
-        (
-            "vpnoise4",
-            Box::new(|(p, t): P4| n::vpnoise4(p, t, Vec3::splat(30.0), 20.0)),
-        ),
+        ("vpnoise2", Box::new(|(p, _): P4| n::vpnoise2(p.x, p.y, 203.0, 307.0))),
+        ("vpnoise3", Box::new(|(p, _): P4| n::vpnoise3(p, Vec3::new(32.0, 64.0, 96.0)))),
+        ("vpnoise4", Box::new(|(p, t): P4| n::vpnoise4(p, t, Vec3::splat(30.0), 20.0))),
     ]
 }
 
@@ -70,25 +52,16 @@ fn vector_noises() -> Vec<VectorNoise> {
 fn cell_noises() -> Vec<(FloatNoise, usize)> {
     vec![
         (("cellnoise1", Box::new(|(p, _): P4| n::cellnoise1(p.x))), 1),
-        (
-            ("cellnoise2", Box::new(|(p, _): P4| n::cellnoise2(p.x, p.y))),
-            2,
-        ),
+        (("cellnoise2", Box::new(|(p, _): P4| n::cellnoise2(p.x, p.y))), 2),
         (("cellnoise3", Box::new(|(p, _): P4| n::cellnoise3(p))), 3),
-        (
-            ("cellnoise4", Box::new(|(p, t): P4| n::cellnoise4(p, t))),
-            4,
-        ),
+        (("cellnoise4", Box::new(|(p, t): P4| n::cellnoise4(p, t))), 4),
     ]
 }
 
 fn vcell_noises() -> Vec<VectorNoise> {
     vec![
         ("vcellnoise1", Box::new(|(p, _): P4| n::vcellnoise1(p.x))),
-        (
-            "vcellnoise2",
-            Box::new(|(p, _): P4| n::vcellnoise2(p.x, p.y)),
-        ),
+        ("vcellnoise2", Box::new(|(p, _): P4| n::vcellnoise2(p.x, p.y))),
         ("vcellnoise3", Box::new(|(p, _): P4| n::vcellnoise3(p))),
         ("vcellnoise4", Box::new(|(p, t): P4| n::vcellnoise4(p, t))),
     ]
@@ -97,9 +70,7 @@ fn vcell_noises() -> Vec<VectorNoise> {
 #[test]
 fn gradient_noise_stays_in_unit_interval() {
     let mut b = Bits(1);
-    let pts: Vec<P4> = (0..100_000)
-        .map(|_| sample(&mut b, -300.0, 300.0))
-        .collect();
+    let pts: Vec<P4> = (0..100_000).map(|_| sample(&mut b, -300.0, 300.0)).collect();
     for (name, f) in float_noises() {
         for &p in &pts {
             let v = f(p);
@@ -109,10 +80,7 @@ fn gradient_noise_stays_in_unit_interval() {
     for (name, f) in vector_noises() {
         for &p in pts.iter().take(30_000) {
             let v = f(p);
-            assert!(
-                v.cmpge(Vec3::ZERO).all() && v.cmple(Vec3::ONE).all(),
-                "{name}{p:?}"
-            );
+            assert!(v.cmpge(Vec3::ZERO).all() && v.cmple(Vec3::ONE).all(), "{name}{p:?}");
         }
     }
 }
@@ -168,20 +136,14 @@ fn periodicity() {
         let tp = (b.next() % 5 + 1) as f32;
         let k = [-2.0, -1.0, 1.0, 3.0][(b.next() % 4) as usize];
         let close = |a: f32, c: f32| (a - c).abs() <= 1e-6;
-        assert!(close(
-            n::pnoise1(p.x + k * per.x, per.x),
-            n::pnoise1(p.x, per.x)
-        ));
+        assert!(close(n::pnoise1(p.x + k * per.x, per.x), n::pnoise1(p.x, per.x)));
         assert!(close(
             n::pnoise2(p.x + k * per.x, p.y - k * per.y, per.x, per.y),
             n::pnoise2(p.x, p.y, per.x, per.y)
         ));
         let shifted = p + k * per * Vec3::new(1.0, -1.0, 1.0);
         assert!(close(n::pnoise3(shifted, per), n::pnoise3(p, per)));
-        assert!(close(
-            n::pnoise4(shifted, t + k * tp, per, tp),
-            n::pnoise4(p, t, per, tp)
-        ));
+        assert!(close(n::pnoise4(shifted, t + k * tp, per, tp), n::pnoise4(p, t, per, tp)));
         let dv = n::vpnoise3(shifted, per) - n::vpnoise3(p, per);
         assert!(dv.abs().max_element() <= 1e-6);
         let dv = n::vpnoise4(shifted, t - k * tp, per, tp) - n::vpnoise4(p, t, per, tp);
@@ -227,18 +189,14 @@ fn period_rounding_and_non_periodic_dimensions() {
 #[test]
 fn statistics_of_gradient_noise() {
     let mut b = Bits(5);
-    let pts: Vec<P4> = (0..100_000)
-        .map(|_| sample(&mut b, -500.0, 500.0))
-        .collect();
+    let pts: Vec<P4> = (0..100_000).map(|_| sample(&mut b, -500.0, 500.0)).collect();
     for (name, f) in float_noises() {
         let v: Vec<f64> = pts.iter().map(|&p| f(p) as f64).collect();
         let (mean, var) = mean_var(&v);
         assert!((mean - 0.5).abs() < 0.01, "{name} mean {mean}");
         let sd = var.sqrt();
         assert!((0.07..0.2).contains(&sd), "{name} spread {sd}");
-        let (lo, hi) = v
-            .iter()
-            .fold((1.0f64, 0.0f64), |(l, h), &x| (l.min(x), h.max(x)));
+        let (lo, hi) = v.iter().fold((1.0f64, 0.0f64), |(l, h), &x| (l.min(x), h.max(x)));
         assert!(lo < 0.25 && hi > 0.75, "{name} range [{lo}, {hi}]");
     }
 }
@@ -248,19 +206,15 @@ fn vector_channels_are_decorrelated() {
     let mut b = Bits(6);
     let pts: Vec<P4> = (0..40_000).map(|_| sample(&mut b, -200.0, 200.0)).collect();
     let check = |name: &str, vals: Vec<Vec3>| {
-        let ch: Vec<Vec<f64>> = (0..3)
-            .map(|c| vals.iter().map(|v| v[c] as f64).collect())
-            .collect();
+        let ch: Vec<Vec<f64>> =
+            (0..3).map(|c| vals.iter().map(|v| v[c] as f64).collect()).collect();
         for (i, j) in [(0, 1), (0, 2), (1, 2)] {
             let r = correlation(&ch[i], &ch[j]);
             assert!(r.abs() < 0.1, "{name}: channels {i},{j} correlate {r}");
         }
         for (c, values) in ch.iter().enumerate() {
             let (mean, var) = mean_var(values);
-            assert!(
-                (mean - 0.5).abs() < 0.02 && var.sqrt() > 0.05,
-                "{name}[{c}]"
-            );
+            assert!((mean - 0.5).abs() < 0.02 && var.sqrt() > 0.05, "{name}[{c}]");
         }
     };
     for (name, f) in vector_noises() {
@@ -284,21 +238,13 @@ fn cellnoise_is_constant_in_cells_and_uses_floor() {
         );
         let ct = b.uniform(-100.0, 100.0).floor();
         let inside = |b: &mut Bits| -> P4 {
-            let o = Vec3::new(
-                b.uniform(0.0, 0.999),
-                b.uniform(0.0, 0.999),
-                b.uniform(0.0, 0.999),
-            );
+            let o = Vec3::new(b.uniform(0.0, 0.999), b.uniform(0.0, 0.999), b.uniform(0.0, 0.999));
             (corner + o, ct + b.uniform(0.0, 0.999))
         };
         let (p, q) = (inside(&mut b), inside(&mut b));
         for ((name, f), _) in cell_noises() {
             assert_eq!(f(p), f(q), "{name} differs inside the cell at {corner}");
-            assert_eq!(
-                f((corner, ct)),
-                f(p),
-                "{name}: the cell includes its lower corner"
-            );
+            assert_eq!(f((corner, ct)), f(p), "{name}: the cell includes its lower corner");
         }
         for (name, f) in vcell_noises() {
             assert_eq!(f(p), f(q), "{name}");
@@ -349,10 +295,7 @@ fn cellnoise_is_uniform_and_independent() {
             .map(|i| {
                 // x alone already makes every cell distinct, so the 1-D version is fair too
                 let x = (i - 50_000) as f32 + 0.5;
-                f((
-                    Vec3::new(x, (i % 7) as f32, (i % 11) as f32),
-                    (i % 13) as f32,
-                )) as f64
+                f((Vec3::new(x, (i % 7) as f32, (i % 11) as f32), (i % 13) as f32)) as f64
             })
             .collect();
         assert!(vals.iter().all(|v| (0.0..1.0).contains(v)), "{name}");
@@ -364,10 +307,7 @@ fn cellnoise_is_uniform_and_independent() {
             bins[(v * 10.0) as usize] += 1;
         }
         for (k, count) in bins.iter().enumerate() {
-            assert!(
-                (*count as f64 / 1e5 - 0.1).abs() < 0.006,
-                "{name} bin {k}: {count}"
-            );
+            assert!((*count as f64 / 1e5 - 0.1).abs() < 0.006, "{name} bin {k}: {count}");
         }
         // neighbouring cells along x are uncorrelated
         let r = correlation(&vals[..vals.len() - 1], &vals[1..]);
@@ -377,14 +317,7 @@ fn cellnoise_is_uniform_and_independent() {
 
 #[test]
 fn bad_input_gives_values_in_range() {
-    let bad = [
-        f32::NAN,
-        f32::INFINITY,
-        f32::NEG_INFINITY,
-        3.4e38,
-        -3.4e38,
-        1e-45,
-    ];
+    let bad = [f32::NAN, f32::INFINITY, f32::NEG_INFINITY, 3.4e38, -3.4e38, 1e-45];
     for &x in &bad {
         for &y in &bad {
             let p = (Vec3::new(x, y, x), y);

@@ -4,14 +4,8 @@
 use rsl_runtime::glam::Vec3;
 use rsl_runtime::ops::spline::{Basis, SplineError, spline, spline_checked};
 
-const ALL: [Basis; 6] = [
-    Basis::CatmullRom,
-    Basis::Bezier,
-    Basis::BSpline,
-    Basis::Hermite,
-    Basis::Linear,
-    Basis::Power,
-];
+const ALL: [Basis; 6] =
+    [Basis::CatmullRom, Basis::Bezier, Basis::BSpline, Basis::Hermite, Basis::Linear, Basis::Power];
 
 fn close(a: f32, b: f32) -> bool {
     (a - b).abs() <= 1e-5 * (1.0 + b.abs())
@@ -44,10 +38,7 @@ fn basis_names() {
     }
     for bad in ["", "cubic", "catmullrom ", "bsplines"] {
         assert_eq!(Basis::from_name(bad), None);
-        assert_eq!(
-            Basis::parse(bad),
-            Err(SplineError::UnknownBasis(bad.to_string()))
-        );
+        assert_eq!(Basis::parse(bad), Err(SplineError::UnknownBasis(bad.to_string())));
     }
     for b in ALL {
         assert_eq!(Basis::from_name(b.name()), Some(b));
@@ -88,18 +79,10 @@ fn matrix(b: Basis) -> [[f32; 4]; 4] {
             [0.0, 1.0, 0.0, 0.0],
             [1.0, 0.0, 0.0, 0.0],
         ],
-        Basis::Linear => [
-            [0.0; 4],
-            [0.0; 4],
-            [0.0, -1.0, 1.0, 0.0],
-            [0.0, 1.0, 0.0, 0.0],
-        ],
-        Basis::Power => [
-            [1.0, 0.0, 0.0, 0.0],
-            [0.0, 1.0, 0.0, 0.0],
-            [0.0, 0.0, 1.0, 0.0],
-            [0.0, 0.0, 0.0, 1.0],
-        ],
+        Basis::Linear => [[0.0; 4], [0.0; 4], [0.0, -1.0, 1.0, 0.0], [0.0, 1.0, 0.0, 0.0]],
+        Basis::Power => {
+            [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]]
+        }
     }
 }
 
@@ -130,10 +113,7 @@ fn catmull_rom_hits_the_inner_knots() {
         // and every knot in between at the segment boundaries
         let nseg = n - 3;
         for k in 0..=nseg {
-            assert_close!(
-                spline(Basis::CatmullRom, k as f32 / nseg as f32, &knots),
-                knots[k + 1]
-            );
+            assert_close!(spline(Basis::CatmullRom, k as f32 / nseg as f32, &knots), knots[k + 1]);
         }
     }
 }
@@ -169,20 +149,14 @@ fn bezier_endpoints_and_midpoints() {
     let p = [1.0, 5.0, -2.0, 3.0];
     assert_eq!(spline(Basis::Bezier, 0.0, &p), 1.0);
     assert_eq!(spline(Basis::Bezier, 1.0, &p), 3.0);
-    assert_close!(
-        spline(Basis::Bezier, 0.5, &p),
-        (1.0 + 15.0 - 6.0 + 3.0) / 8.0
-    );
+    assert_close!(spline(Basis::Bezier, 0.5, &p), (1.0 + 15.0 - 6.0 + 3.0) / 8.0);
     // seven knots: two segments sharing p3
     let p7 = [1.0, 5.0, -2.0, 3.0, 0.0, 8.0, 4.0];
     assert_eq!(spline(Basis::Bezier, 0.0, &p7), 1.0);
     assert_close!(spline(Basis::Bezier, 0.5, &p7), 3.0);
     assert_close!(spline(Basis::Bezier, 1.0, &p7), 4.0);
     assert_close!(spline(Basis::Bezier, 0.25, &p7), 13.0 / 8.0);
-    assert_close!(
-        spline(Basis::Bezier, 0.75, &p7),
-        (3.0 + 0.0 + 24.0 + 4.0) / 8.0
-    );
+    assert_close!(spline(Basis::Bezier, 0.75, &p7), (3.0 + 0.0 + 24.0 + 4.0) / 8.0);
 }
 
 #[test]
@@ -191,10 +165,7 @@ fn bspline_values() {
     assert_close!(spline(Basis::BSpline, 0.0, &p), (1.0 + 8.0 + 6.0) / 6.0);
     assert_close!(spline(Basis::BSpline, 1.0, &p), (2.0 + 24.0 + 3.0) / 6.0);
     // t = 1/2: weights (1, 23, 23, 1)/48
-    assert_close!(
-        spline(Basis::BSpline, 0.5, &p),
-        (1.0 + 46.0 + 138.0 + 3.0) / 48.0
-    );
+    assert_close!(spline(Basis::BSpline, 0.5, &p), (1.0 + 46.0 + 138.0 + 3.0) / 48.0);
     // a B-spline of constant knots is that constant (the weights sum to 1)
     assert_close!(spline(Basis::BSpline, 0.37, &[2.5; 9]), 2.5);
 }
@@ -244,9 +215,8 @@ fn value_is_clamped() {
 
 #[test]
 fn vec3_knots_work_per_component() {
-    let knots: Vec<Vec3> = (0..7)
-        .map(|i| Vec3::new(i as f32, (i * i) as f32, 10.0 - i as f32))
-        .collect();
+    let knots: Vec<Vec3> =
+        (0..7).map(|i| Vec3::new(i as f32, (i * i) as f32, 10.0 - i as f32)).collect();
     for b in ALL {
         for v in [0.0f32, 0.1, 0.33, 0.5, 0.8, 1.0] {
             let got = spline(b, v, &knots);
@@ -262,10 +232,7 @@ fn vec3_knots_work_per_component() {
 fn knot_count_rules() {
     for b in ALL {
         for n in 0..4 {
-            assert_eq!(
-                b.check(n),
-                Err(SplineError::TooFewKnots { basis: b, count: n })
-            );
+            assert_eq!(b.check(n), Err(SplineError::TooFewKnots { basis: b, count: n }));
         }
         assert_eq!(b.check(4), Ok(()));
     }
@@ -282,11 +249,7 @@ fn knot_count_rules() {
     }
     assert_eq!(
         Basis::Bezier.check(6),
-        Err(SplineError::UnusedKnots {
-            basis: Basis::Bezier,
-            count: 6,
-            unused: 2
-        })
+        Err(SplineError::UnusedKnots { basis: Basis::Bezier, count: 6, unused: 2 })
     );
     assert_eq!(Basis::Bezier.segments(6), 1);
     assert_eq!(Basis::Bezier.segments(7), 2);
@@ -306,12 +269,7 @@ fn wrong_counts_give_defined_values() {
         assert_eq!(spline::<Vec3>(b, 0.5, &[]), Vec3::ZERO);
     }
     // one knot: the window is that knot four times; bases whose weights sum to 1 give it back
-    for b in [
-        Basis::CatmullRom,
-        Basis::Bezier,
-        Basis::BSpline,
-        Basis::Linear,
-    ] {
+    for b in [Basis::CatmullRom, Basis::Bezier, Basis::BSpline, Basis::Linear] {
         assert_close!(spline(b, 0.3, &[4.0]), 4.0);
     }
     // three knots: padded to [a, b, c, c]
@@ -327,10 +285,7 @@ fn wrong_counts_give_defined_values() {
     assert_close!(spline(Basis::Bezier, 1.0, &k6), 3.0);
     let (v, err) = spline_checked(Basis::Bezier, 1.0, &k6);
     assert_close!(v, 3.0);
-    assert!(matches!(
-        err,
-        Some(SplineError::UnusedKnots { unused: 2, .. })
-    ));
+    assert!(matches!(err, Some(SplineError::UnusedKnots { unused: 2, .. })));
     let (v, err) = spline_checked(Basis::Bezier, 0.5, &k6[..4]);
     assert_close!(v, 1.625);
     assert_eq!(err, None);

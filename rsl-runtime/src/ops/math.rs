@@ -229,11 +229,7 @@ pub fn vmax(a: Vec3, b: Vec3) -> Vec3 {
 /// Per-component [`clamp`] (unlike `glam::Vec3::clamp`, lo > hi is allowed).
 #[inline(always)]
 pub fn vclamp(a: Vec3, lo: Vec3, hi: Vec3) -> Vec3 {
-    Vec3::new(
-        clamp(a.x, lo.x, hi.x),
-        clamp(a.y, lo.y, hi.y),
-        clamp(a.z, lo.z, hi.z),
-    )
+    Vec3::new(clamp(a.x, lo.x, hi.x), clamp(a.y, lo.y, hi.y), clamp(a.z, lo.z, hi.z))
 }
 
 /// x·(1 − α) + y·α: exactly x at α = 0 and exactly y at α = 1 (for finite x and y).

@@ -66,12 +66,7 @@ fn p4(p: Vec3, t: f32) -> [f32; 4] {
 /// Rounds four periods (see the module docs).
 #[inline(always)]
 fn periods(p: [f32; 4]) -> [f32; 4] {
-    [
-        round_period(p[0]),
-        round_period(p[1]),
-        round_period(p[2]),
-        round_period(p[3]),
-    ]
+    [round_period(p[0]), round_period(p[1]), round_period(p[2]), round_period(p[3])]
 }
 
 /// 1-D gradient noise in [0, 1].
@@ -149,37 +144,25 @@ pub fn pnoise4(p: Vec3, t: f32, period: Vec3, tperiod: f32) -> f32 {
 /// Periodic 1-D noise, three channels.
 #[inline(always)]
 pub fn vpnoise1(x: f32, px: f32) -> Vec3 {
-    v3(perlin::unsigned::<1, 3>(
-        [x, 0.0, 0.0, 0.0],
-        periods([px, 0.0, 0.0, 0.0]),
-    ))
+    v3(perlin::unsigned::<1, 3>([x, 0.0, 0.0, 0.0], periods([px, 0.0, 0.0, 0.0])))
 }
 
 /// Periodic 2-D noise, three channels.
 #[inline(always)]
 pub fn vpnoise2(x: f32, y: f32, px: f32, py: f32) -> Vec3 {
-    v3(perlin::unsigned::<2, 3>(
-        [x, y, 0.0, 0.0],
-        periods([px, py, 0.0, 0.0]),
-    ))
+    v3(perlin::unsigned::<2, 3>([x, y, 0.0, 0.0], periods([px, py, 0.0, 0.0])))
 }
 
 /// Periodic 3-D noise, three channels.
 #[inline(always)]
 pub fn vpnoise3(p: Vec3, period: Vec3) -> Vec3 {
-    v3(perlin::unsigned::<3, 3>(
-        p4(p, 0.0),
-        periods(p4(period, 0.0)),
-    ))
+    v3(perlin::unsigned::<3, 3>(p4(p, 0.0), periods(p4(period, 0.0))))
 }
 
 /// Periodic 4-D noise, three channels.
 #[inline(always)]
 pub fn vpnoise4(p: Vec3, t: f32, period: Vec3, tperiod: f32) -> Vec3 {
-    v3(perlin::unsigned::<4, 3>(
-        p4(p, t),
-        periods(p4(period, tperiod)),
-    ))
+    v3(perlin::unsigned::<4, 3>(p4(p, t), periods(p4(period, tperiod))))
 }
 
 /// 1-D cell noise in [0, 1), constant on [n, n + 1).

@@ -41,11 +41,7 @@ pub fn random_at(seed: u32, point_index: u32, call_site: u32) -> f32 {
 #[inline(always)]
 pub fn vrandom_at(seed: u32, point_index: u32, call_site: u32) -> Vec3 {
     let h = hash3(seed, point_index, call_site);
-    Vec3::new(
-        unit_float(h),
-        unit_float(mix(h ^ SALT[1])),
-        unit_float(mix(h ^ SALT[2])),
-    )
+    Vec3::new(unit_float(h), unit_float(mix(h ^ SALT[1])), unit_float(mix(h ^ SALT[2])))
 }
 
 /// A small counter-based generator: a stream of independent uniform values for one
@@ -61,10 +57,7 @@ impl Rng {
     /// The stream for `random()` at one point and call site; its first value differs from
     /// [`random_at`]'s.
     pub fn new(seed: u32, point_index: u32, call_site: u32) -> Rng {
-        Rng {
-            key: mix(hash3(seed, point_index, call_site) ^ SALT[3]),
-            counter: 0,
-        }
+        Rng { key: mix(hash3(seed, point_index, call_site) ^ SALT[3]), counter: 0 }
     }
 
     /// The next 32 random bits. The stream repeats after 2^32 values.

@@ -65,10 +65,7 @@ const NAMES: [(&str, Basis); 7] = [
 impl Basis {
     /// The basis for an RSL basis name, in any letter case. `None` for an unknown name.
     pub fn from_name(name: &str) -> Option<Basis> {
-        NAMES
-            .iter()
-            .find(|(n, _)| n.eq_ignore_ascii_case(name))
-            .map(|&(_, b)| b)
+        NAMES.iter().find(|(n, _)| n.eq_ignore_ascii_case(name)).map(|&(_, b)| b)
     }
 
     /// Like [`Basis::from_name`], with an error to report for an unknown name.
@@ -106,18 +103,11 @@ impl Basis {
     /// Whether `n` knots suit this basis (see the module docs for the rule).
     pub fn check(self, n: usize) -> Result<(), SplineError> {
         if n < 4 {
-            return Err(SplineError::TooFewKnots {
-                basis: self,
-                count: n,
-            });
+            return Err(SplineError::TooFewKnots { basis: self, count: n });
         }
         let unused = (n - 4) % self.step();
         if unused != 0 {
-            return Err(SplineError::UnusedKnots {
-                basis: self,
-                count: n,
-                unused,
-            });
+            return Err(SplineError::UnusedKnots { basis: self, count: n, unused });
         }
         Ok(())
     }
@@ -143,12 +133,9 @@ impl Basis {
                 let s = 1.0 - t;
                 [s * s * s, 3.0 * t * s * s, 3.0 * t2 * s, t3]
             }
-            Basis::Hermite => [
-                2.0 * t3 - 3.0 * t2 + 1.0,
-                t3 - 2.0 * t2 + t,
-                -2.0 * t3 + 3.0 * t2,
-                t3 - t2,
-            ],
+            Basis::Hermite => {
+                [2.0 * t3 - 3.0 * t2 + 1.0, t3 - 2.0 * t2 + t, -2.0 * t3 + 3.0 * t2, t3 - t2]
+            }
             Basis::Linear => [0.0, 1.0 - t, t, 0.0],
             Basis::Power => [t3, t2, t, 1.0],
         }
@@ -187,15 +174,10 @@ pub enum SplineError {
 impl fmt::Display for SplineError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            SplineError::TooFewKnots { basis, count } => write!(
-                f,
-                "a {basis} spline needs at least 4 knots, but {count} were given"
-            ),
-            SplineError::UnusedKnots {
-                basis,
-                count,
-                unused,
-            } => {
+            SplineError::TooFewKnots { basis, count } => {
+                write!(f, "a {basis} spline needs at least 4 knots, but {count} were given")
+            }
+            SplineError::UnusedKnots { basis, count, unused } => {
                 let rule = match basis {
                     Basis::Bezier => "3k+1 (4, 7, 10, ...)",
                     Basis::Hermite => "2k+2 (4, 6, 8, ...)",

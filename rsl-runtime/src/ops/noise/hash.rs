@@ -22,11 +22,7 @@ pub(crate) fn mix(x: u32) -> u32 {
 #[inline(always)]
 pub(crate) fn lattice_id(cell: f32) -> u32 {
     let small = (cell + 12_582_912.0).to_bits().wrapping_sub(0x4B40_0000);
-    if cell.abs() < 4_194_304.0 {
-        small
-    } else {
-        cell.to_bits()
-    }
+    if cell.abs() < 4_194_304.0 { small } else { cell.to_bits() }
 }
 
 /// The top 24 bits of `h` as a float in [0, 1): multiples of 2^-24, largest 1 − 2^-24.

@@ -39,11 +39,7 @@ fn axis(x: f32, period: f32, mul: u32) -> Axis {
     let c0 = select(periodic, wrapped, cell);
     let c1 = c0 + 1.0;
     let c1 = select(periodic & (c1 >= period), 0.0, c1);
-    Axis {
-        lo: lattice_id(c0).wrapping_mul(mul),
-        hi: lattice_id(c1).wrapping_mul(mul),
-        f,
-    }
+    Axis { lo: lattice_id(c0).wrapping_mul(mul), hi: lattice_id(c1).wrapping_mul(mul), f }
 }
 
 /// Quintic fade 6t⁵ − 15t⁴ + 10t³: 0 and 1 at the ends with zero first and second derivatives.
@@ -157,12 +153,7 @@ fn along_y<const D: usize, const C: usize>(
     d: [f32; 4],
 ) -> [f32; C] {
     let lo = along_x::<D, C>(ax, w, base.wrapping_add(ax[1].lo), d);
-    let hi = along_x::<D, C>(
-        ax,
-        w,
-        base.wrapping_add(ax[1].hi),
-        [d[0], d[1] - 1.0, d[2], d[3]],
-    );
+    let hi = along_x::<D, C>(ax, w, base.wrapping_add(ax[1].hi), [d[0], d[1] - 1.0, d[2], d[3]]);
     lerp(lo, hi, w[1])
 }
 
@@ -175,12 +166,7 @@ fn along_z<const D: usize, const C: usize>(
     d: [f32; 4],
 ) -> [f32; C] {
     let lo = along_y::<D, C>(ax, w, base.wrapping_add(ax[2].lo), d);
-    let hi = along_y::<D, C>(
-        ax,
-        w,
-        base.wrapping_add(ax[2].hi),
-        [d[0], d[1], d[2] - 1.0, d[3]],
-    );
+    let hi = along_y::<D, C>(ax, w, base.wrapping_add(ax[2].hi), [d[0], d[1], d[2] - 1.0, d[3]]);
     lerp(lo, hi, w[2])
 }
 
