@@ -2,8 +2,9 @@
 //! own and an error in one item does not hide the errors of the next.
 //!
 //! An item ends at a `}` that closes its outermost brace (a following `;` is kept with it), or
-//! at a `;` outside every bracket (`plugin "x";`). Parentheses are tracked only outside braces,
-//! and an opening `{` forgives an unclosed `(` before it, so a broken parameter list does not
+//! at a `;` outside every bracket (`plugin "x";`). Parentheses are tracked only outside braces.
+//! A `{` inside them after `=` or `,` is an array default (`float k[2] = {0, 1}`); any other `{`
+//! starts a body and forgives an unclosed `(` before it, so a broken parameter list does not
 //! swallow the rest of the file.
 
 use super::lexer::{TokKind, Token};
@@ -29,8 +30,15 @@ pub(crate) fn split(tokens: &[Token], src: &str) -> Vec<Piece> {
         if t.kind == TokKind::Punct {
             match t.text(src) {
                 "{" => {
+                    let initializer = braces > 0
+                        || (parens > 0
+                            && i > 0
+                            && (tokens[i - 1].is_punct(src, "=")
+                                || tokens[i - 1].is_punct(src, ",")));
+                    if !initializer {
+                        parens = 0;
+                    }
                     braces += 1;
-                    parens = 0;
                 }
                 "}" if braces == 0 => {
                     if i > start {
@@ -44,7 +52,7 @@ pub(crate) fn split(tokens: &[Token], src: &str) -> Vec<Piece> {
                 }
                 "}" => {
                     braces -= 1;
-                    if braces == 0 {
+                    if braces == 0 && parens == 0 {
                         let semi = tokens.get(i + 1).is_some_and(|n| n.is_punct(src, ";"));
                         end_after = Some(if semi { i + 1 } else { i });
                     }
@@ -105,5 +113,10 @@ mod tests {
         assert_eq!(items("f() { } } g() { }"), ["f() { }", "<}>", "g() { }"]);
         // An unclosed `(` is forgiven at the next `{`.
         assert_eq!(items("f(float a; { } g() {}"), ["f(float a; { }", "g() {}"]);
+        // Array defaults in a parameter list are not bodies.
+        assert_eq!(
+            items("surface s(float k[2] = {0, 1}, j[1] = {{2}}) { } g() {}"),
+            ["surface s(float k[2] = {0, 1}, j[1] = {{2}}) { }", "g() {}"]
+        );
     }
 }
