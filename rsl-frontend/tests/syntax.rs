@@ -1158,6 +1158,23 @@ fn error_messages_and_positions() {
         ),
         (";", "t.sl:1:1: warning: unnecessary `;` at the top level\n"),
         (
+            "surface s() { Ci = Cs * 0.5); }",
+            "t.sl:1:28: error: unexpected `)`\n",
+        ),
+        (
+            "surface s() { float if = 1; }",
+            "t.sl:1:21: error: `if` is a keyword and cannot be used as a name\n",
+        ),
+        (
+            "surface ()\n{ }",
+            "t.sl:1:9: error: expected a name after `surface`\n",
+        ),
+        (
+            "class c() { public void surface(output color Ci) { public float f() { return 1; } } }",
+            "t.sl:1:52: error: a method cannot be defined inside a function \
+             (`public` is allowed only on members of a class)\n",
+        ),
+        (
             "class c() { float x = 1 }",
             "t.sl:1:24: error: expected ';' after this declaration\n",
         ),

@@ -148,6 +148,19 @@ pub(crate) fn conflicting_storage(a: &str, b: &str) -> String {
     format!("conflicting storage classes `{a}` and `{b}`")
 }
 
+pub(crate) fn method_inside_function(word: &str) -> String {
+    format!(
+        "a method cannot be defined inside a function (`{word}` is allowed only on members of a class)"
+    )
+}
+
+pub(crate) fn keyword_as_name(word: &str) -> String {
+    format!(
+        "`{}` is a keyword and cannot be used as a name",
+        shorten(word)
+    )
+}
+
 pub(crate) fn access_outside_class(word: &str) -> String {
     format!("`{word}` is allowed only on members of a class")
 }

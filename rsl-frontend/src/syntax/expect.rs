@@ -93,7 +93,20 @@ pub(crate) fn report(cx: &mut Ctx, lexed: &Lexed, first: usize, err: Error<Rule>
         return;
     }
 
-    let d = if has(Rule::semi_decl) || has(Rule::semi_stmt) {
+    let stray_close = found.filter(|t| {
+        let opener = if t.is_punct(text, ")") {
+            "("
+        } else if t.is_punct(text, "]") {
+            "["
+        } else {
+            return false;
+        };
+        find_open(lexed, text, first, idx, opener).is_none()
+    });
+    let d = if let Some(t) = stray_close {
+        diag(cx, errors::unexpected(Some(t.text(text))), found_span)
+            .with_label_message("nothing is open here")
+    } else if has(Rule::semi_decl) || has(Rule::semi_stmt) {
         if let Some(t) = unknown_type(lexed, text, idx, first, prev, found) {
             diag(cx, errors::unknown_type(t.text(text)), span_of(t))
         } else {
@@ -128,8 +141,12 @@ pub(crate) fn report(cx: &mut Ctx, lexed: &Lexed, first: usize, err: Error<Rule>
         };
         unclosed(cx, lexed, first, idx, open, close, found_span)
     } else if expr_expected {
-        match prev {
-            Some(p) if has(Rule::ident) && TYPE_WORDS.contains(&p.text(text)) => {
+        match (prev, found) {
+            (Some(_), Some(f)) if has(Rule::ident) && f.kind == TokKind::Word => {
+                // Any other word would have been a name.
+                diag(cx, errors::keyword_as_name(f.text(text)), found_span)
+            }
+            (Some(p), _) if has(Rule::ident) && TYPE_WORDS.contains(&p.text(text)) => {
                 diag(cx, errors::expected_name_after(p.text(text)), found_span)
             }
             _ => diag(cx, errors::EXPECTED_EXPRESSION, found_span),
@@ -148,6 +165,11 @@ pub(crate) fn report(cx: &mut Ctx, lexed: &Lexed, first: usize, err: Error<Rule>
         diag(cx, errors::EXPECTED_ITEM, found_span)
     } else if has(Rule::ident) {
         match prev {
+            _ if found.is_some_and(|f| f.kind == TokKind::Word) => diag(
+                cx,
+                errors::keyword_as_name(found.map_or("", |f| f.text(text))),
+                found_span,
+            ),
             Some(p) => diag(cx, errors::expected_name_after(p.text(text)), found_span),
             None => diag(cx, errors::EXPECTED_NAME, found_span),
         }

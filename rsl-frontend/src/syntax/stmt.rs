@@ -97,6 +97,10 @@ fn make_decl_stmt(d: Box<VarDecl>, span: Span) -> Box<Stmt> {
 }
 
 fn local_function(cx: &mut Ctx, p: Pair<'_, Rule>, span: Span) -> Res<Box<Stmt>> {
+    if let Some(a) = p.clone().into_inner().find(|q| q.as_rule() == Rule::access) {
+        let aspan = cx.span(&a);
+        cx.error(errors::method_inside_function(a.as_str()), aspan);
+    }
     let f = function(cx, p, Access::Default)?;
     Ok(make(StmtKind::Function(f), span))
 }
