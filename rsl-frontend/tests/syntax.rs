@@ -1491,3 +1491,35 @@ fn garbage_and_truncated_input_give_diagnostics_not_panics() {
         let _ = diags(s);
     }
 }
+
+#[test]
+fn comments_and_kept_directive_lines_anywhere_between_tokens() {
+    let src = "surface t(/* é */ float a = 1 // ü\n)\n{\n#pragma annotation \"ö\"\n    x = /* a\n b */ a\n  #line 7 \"t.sl\"\n    ; y = \"/* not a comment */\";\n}\n";
+    assert_eq!(
+        syntax::dump(&ok(src)),
+        tree(
+            "
+            unit
+              shader surface t
+                param float a
+                  default
+                    number 1.0
+                body
+                  expr
+                    assign =
+                      ident x
+                      ident a
+                  expr
+                    assign =
+                      ident y
+                      string \"/* not a comment */\"
+            "
+        )
+    );
+    // Positions after a comment with multi-byte characters are still right.
+    let (_, text) = parse_with_diags("surface t() { /* éé */ x = 1 }");
+    assert_eq!(
+        text,
+        "t.sl:1:29: error: expected ';' after this statement\n"
+    );
+}

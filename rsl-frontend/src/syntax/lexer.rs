@@ -1,8 +1,9 @@
-//! A small tokenizer run before pest: it finds the item boundaries, measures nesting depth,
-//! reports lexical errors (unterminated strings and comments, stray characters, bad numbers)
-//! with better messages than a grammar failure would give, and lets error reporting find the
-//! token before a position. It recognises the same comments, strings and numbers as
-//! `grammar.pest`, so a file it accepts has the same token boundaries for pest.
+//! A small tokenizer run before pest: its tokens give the item boundaries and the nesting
+//! depth, and let error reporting find the tokens around a position; it reports lexical errors
+//! (unterminated strings and comments, stray characters, bad numbers) with better messages
+//! than a grammar failure would give; and it records the comments, which are blanked out of
+//! the text pest parses. It recognises the same strings and numbers as `grammar.pest`, so a
+//! file it accepts has the same token boundaries for pest.
 
 use super::errors::LexErrorKind;
 

@@ -4,8 +4,9 @@
 //! diagnostics; [`print_rsl`] writes an AST back as RSL; [`dump`] shows it as an indented tree.
 //!
 //! How a text is parsed: a small tokenizer (`lexer`) finds lexical errors and the top-level
-//! item boundaries (`items`); each item's nesting is measured (`depth`) and refused past
-//! [`MAX_NESTING`]; pest parses the item with `grammar.pest`; the pairs become AST nodes
+//! item boundaries (`items`), and blanks out comments (pest then only skips white space); each
+//! item's nesting is measured (`depth`) and refused past [`MAX_NESTING`]; pest parses the item
+//! with `grammar.pest`; the pairs become AST nodes
 //! (`parser`, `stmt`, `operand`), with operator precedence applied by an iterative builder
 //! (`expr`) that refuses trees deeper than [`MAX_EXPR_DEPTH`]. A failing item is reported
 //! (`expect` chooses the message) and left out; the next item is parsed all the same.
