@@ -5,9 +5,10 @@
 //! (the argument lists of `illuminance`, `texture("map"[1])` channel selection) keep their
 //! arguments as plain expressions for the semantic pass to interpret.
 //!
-//! Recursion depth: chains that are long in real code (`else if`, `a ? b : c ? d : e`) are
-//! flat lists here, and the parser refuses nesting deeper than a fixed limit, so every pass
-//! over this tree can recurse safely.
+//! Recursion depth: `else if` chains, which are long in real code, are flat lists here; the
+//! parser refuses statement nesting and expression trees deeper than fixed limits
+//! (`syntax::MAX_NESTING`, `syntax::MAX_EXPR_DEPTH`), so every pass over this tree can
+//! recurse safely.
 
 use crate::source::Span;
 
