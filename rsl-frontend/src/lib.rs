@@ -10,6 +10,7 @@ pub mod builtins;
 pub mod diag;
 // pub mod driver;
 pub mod ir;
+pub mod lower;
 pub mod preprocess;
 pub mod sema;
 pub mod source;

@@ -328,3 +328,15 @@ pub enum Arg {
     Value(ExprId),
     Out(Place),
 }
+
+pub mod builtin;
+pub mod classify;
+pub mod demote;
+pub mod fold;
+pub mod mask;
+pub mod print;
+pub mod typing;
+pub mod validate;
+pub mod visit;
+
+pub use print::print;

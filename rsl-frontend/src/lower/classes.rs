@@ -1,0 +1,204 @@
+//! Storage classes: the defaults of each kind of variable (the seed's rules, §6.1.3.4), and
+//! the check of a lowered body against the class rules.
+//!
+//! Defaults: shader and class parameters are uniform, body locals and class members varying,
+//! function parameters take the class of their argument (decided per call by inlining),
+//! globals have the classes of the global table; `constant` is uniform in the IR.
+//!
+//! Errors found here (each at most once per place, with the inlined calls it was found in):
+//! - a varying value stored in a uniform variable (also through a builtin's output argument);
+//! - an assignment to a uniform variable under varying control (see [`crate::ir::mask`]);
+//! - a varying argument where a builtin needs a uniform one (space and map names, pnoise
+//!   periods, parameter names of `...params` lists and the values the table marks uniform),
+//!   and a varying illuminance or gather category.
+//!
+//! Varying arguments for uniform parameters of user functions are found by inlining, where
+//! the parameter is bound.
+
+use super::builder::Lowerer;
+use super::messages;
+use super::report::Problem;
+use crate::ir::builtin::{self as bi, ArgKind, Written};
+use crate::ir::mask::{Cause, CauseKind};
+use crate::ir::{Arg, Const, ExprId, ExprKind, Place, Stmt, visit};
+use crate::sema::types::Class;
+
+/// The class of a local variable (of a shader body, function or method).
+pub(crate) fn local_class(declared: Option<Class>) -> Class {
+    declared.map_or(Class::Varying, bi::uniform_if_constant)
+}
+
+/// The class of a shader or class parameter.
+pub(crate) fn param_class(declared: Option<Class>) -> Class {
+    declared.map_or(Class::Uniform, bi::uniform_if_constant)
+}
+
+/// The class of a class member variable.
+pub(crate) fn member_class(declared: Option<Class>) -> Class {
+    declared.map_or(Class::Varying, bi::uniform_if_constant)
+}
+
+impl Lowerer<'_, '_> {
+    /// Checks the body being built (its block must be closed) against the class rules.
+    pub fn check_classes(&mut self, block: &crate::ir::Block) {
+        let mut found: Vec<(Problem, Option<u32>)> = Vec::new();
+        {
+            let body = &self.cur.body;
+            let class_of = |e: ExprId| body.expr(e).class;
+            let this = &*self;
+            crate::ir::mask::walk(block, &class_of, &mut |s, cause| {
+                this.check_stmt(s, cause, &mut found);
+            });
+        }
+        for (p, origin) in found {
+            let calls = self.calls(origin);
+            self.report.report(p, &calls);
+        }
+    }
+
+    fn origin(&self, e: ExprId) -> Option<u32> {
+        self.cur.origin.get(e.0 as usize).copied().flatten()
+    }
+
+    fn check_stmt(&self, s: &Stmt, cause: Option<Cause>, found: &mut Vec<(Problem, Option<u32>)>) {
+        if let Stmt::Assign { place, value, span } = s {
+            let v = visit::place_var(place);
+            let var = self.var(v);
+            if var.class == Class::Uniform && !self.cur.exempt.contains(&v) {
+                let index = visit::place_index(place);
+                let index_varying = index.is_some_and(|i| self.class(i) == Class::Varying);
+                if self.class(*value) == Class::Varying || index_varying {
+                    let at = if index_varying { index.unwrap_or(*value) } else { *value };
+                    let p = Problem::error(self.span(at), messages::varying_to_uniform(&var.name))
+                        .label(messages::varying_value_label());
+                    found.push((p, self.origin(*value)));
+                } else if let Some(c) = cause {
+                    let p = self.under_varying(&var.name, *span, c);
+                    found.push((p, self.origin(*value)));
+                }
+            }
+        }
+        match s {
+            Stmt::Illuminance(il) => {
+                if let Some(c) = il.category {
+                    self.category(c, "illuminance", found);
+                }
+            }
+            Stmt::Gather(g) => self.category(g.category, "gather", found),
+            _ => {}
+        }
+        for root in visit::stmt_exprs(s) {
+            for id in visit::subtree(&self.cur.body.exprs, root) {
+                if let ExprKind::Builtin { builtin, args, .. } = &self.expr(id).kind {
+                    if let Some(entry) = bi::entry(*builtin) {
+                        self.check_call(id, entry, args, cause, found);
+                    }
+                }
+            }
+        }
+    }
+
+    fn under_varying(&self, name: &str, span: crate::source::Span, c: Cause) -> Problem {
+        let mut p = Problem::error(span, messages::uniform_under_varying(name))
+            .note(messages::uniform_under_varying_note(name));
+        match (c.expr, c.kind) {
+            (Some(e), CauseKind::Condition) => {
+                p = p.with_label(self.span(e), messages::varying_condition_label());
+            }
+            (Some(e), CauseKind::Lighting) => {
+                p = p.with_label(self.span(e), messages::lighting_label());
+            }
+            (None, _) => p = p.note(messages::solar_note()),
+        }
+        p
+    }
+
+    fn category(&self, c: ExprId, construct: &str, found: &mut Vec<(Problem, Option<u32>)>) {
+        if self.class(c) == Class::Varying {
+            let name = self.name_of(c);
+            let p = Problem::error(
+                self.span(c),
+                messages::uniform_category(construct, name.as_deref()),
+            )
+            .label(messages::varying_value_label())
+            .note(messages::uniform_required_note());
+            found.push((p, self.origin(c)));
+        }
+    }
+
+    fn check_call(
+        &self,
+        call: ExprId,
+        entry: &crate::builtins::Builtin,
+        args: &[Arg],
+        cause: Option<Cause>,
+        found: &mut Vec<(Problem, Option<u32>)>,
+    ) {
+        let kinds = bi::arg_kinds(entry, args.len());
+        let fname = entry.sig.name.as_str();
+        let origin = self.origin(call);
+        for (k, a) in args.iter().enumerate() {
+            match a {
+                Arg::Value(e) => {
+                    if self.class(*e) != Class::Varying {
+                        continue;
+                    }
+                    let name = self.name_of(*e);
+                    let message = match kinds[k] {
+                        ArgKind::Param(i) if entry.sig.params[i].uniform => {
+                            Some(messages::uniform_builtin_arg(
+                                &entry.sig.params[i].name,
+                                fname,
+                                name.as_deref(),
+                            ))
+                        }
+                        ArgKind::ParamName => Some(messages::uniform_param_name(fname)),
+                        ArgKind::ParamValue(n) => {
+                            let pname = match args.get(n) {
+                                Some(Arg::Value(ne)) => match &self.expr(*ne).kind {
+                                    ExprKind::Const(Const::String(s)) => Some(s.clone()),
+                                    _ => None,
+                                },
+                                _ => None,
+                            };
+                            pname
+                                .filter(|p| {
+                                    entry
+                                        .props
+                                        .named_params
+                                        .iter()
+                                        .any(|np| np.name == p && np.uniform)
+                                })
+                                .map(|p| messages::uniform_named_value(&p, fname, name.as_deref()))
+                        }
+                        _ => None,
+                    };
+                    if let Some(m) = message {
+                        let p = Problem::error(self.span(*e), m)
+                            .label(messages::varying_value_label())
+                            .note(messages::uniform_required_note());
+                        found.push((p, origin));
+                    }
+                }
+                Arg::Out(place) => {
+                    let v = visit::place_var(place);
+                    let var = self.var(v);
+                    if var.class != Class::Uniform || self.cur.exempt.contains(&v) {
+                        continue;
+                    }
+                    let span = self.span(call);
+                    let written = bi::written(entry, self.class(call));
+                    let index_varying =
+                        matches!(place, Place::Element(_, i) if self.class(*i) == Class::Varying);
+                    if written == Written::Class(Class::Varying) || index_varying {
+                        let p = Problem::error(span, messages::varying_to_uniform(&var.name))
+                            .label("this call writes a varying value");
+                        found.push((p, origin));
+                    } else if let (Some(c), Written::Class(_)) = (cause, written) {
+                        found.push((self.under_varying(&var.name, span, c), origin));
+                    }
+                }
+            }
+        }
+    }
+}
