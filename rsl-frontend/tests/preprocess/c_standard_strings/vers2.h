@@ -1,0 +1,1 @@
+vers2_h_content

@@ -1,0 +1,1 @@
+sys_h_from_inc2

@@ -1,0 +1,2 @@
+#include "sibling.h"
+deep_h

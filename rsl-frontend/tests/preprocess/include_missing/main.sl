@@ -1,0 +1,4 @@
+before
+#include "nowhere.h"
+#include <also/none.h>
+after
