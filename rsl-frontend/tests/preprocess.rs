@@ -531,6 +531,58 @@ fn spacing_before_an_invocation_is_kept() {
     );
 }
 
+#[test]
+fn rescan_ambiguity_resolves_as_gcc_does() {
+    // C leaves open whether this gives `2*9*g` or `2*f(9)`; GCC (and we) give the first.
+    let r = run("#define f(a) a*g\n#define g(a) f(a)\nf(2)(9)\n");
+    assert_eq!(r.text(), "\n\n2*9*g\n");
+}
+
+#[test]
+fn invocations_do_not_continue_past_the_end_of_a_file() {
+    let others = [("open.h", "#define F(x) [x]\nF(1,\n"), ("name.h", "F\n")];
+    let r = run_with(
+        "#include \"open.h\"\n2)\n#include \"name.h\"\n(3)\n",
+        &others,
+        &Options::default(),
+    );
+    assert_eq!(r.text(), "\n\nF\n2)\n\nF\n(3)\n");
+    assert_eq!(
+        r.diags(),
+        "open.h:2:1: error: unterminated argument list invoking macro `F`\n"
+    );
+}
+
+#[test]
+fn include_line_errors() {
+    let r = run_with(
+        "#include\n#include \"\"\n#include <open\n#include 42\n#include \"h.h\" extra\n",
+        &[("h.h", "h\n")],
+        &Options::default(),
+    );
+    assert_eq!(r.text(), "\n\n\n\n\nh\n");
+    assert_eq!(
+        r.diags(),
+        "main.sl:1:9: error: `#include` expects \"FILENAME\" or <FILENAME>\n\
+         main.sl:2:10: error: empty file name in `#include`\n\
+         main.sl:3:10: error: `#include` expects \"FILENAME\" or <FILENAME>\n\
+         main.sl:4:10: error: `#include` expects \"FILENAME\" or <FILENAME>\n\
+         main.sl:5:16: warning: extra tokens at end of `#include` directive\n"
+    );
+}
+
+#[test]
+fn pragma_once_is_recorded_and_honoured() {
+    let r = run_with(
+        "#include \"o.h\"\n#include \"o.h\"\n",
+        &[("o.h", "#pragma once\no\n")],
+        &Options::default(),
+    );
+    assert_eq!(r.text(), "\n#pragma once\no\n\n");
+    let texts: Vec<&str> = r.out.pragmas.iter().map(|p| p.text.as_str()).collect();
+    assert_eq!(texts, ["once"]);
+}
+
 // ---------------------------------------------------------------------------- adversarial
 
 /// Runs `f` and checks it took less than `limit` (generous: debug builds, shared machine).

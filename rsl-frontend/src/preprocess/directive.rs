@@ -171,14 +171,13 @@ impl Pp<'_> {
         self.report(msg, span);
     }
 
-    /// `#pragma`: kept in the output as it is, and recorded; `#pragma once` is handled here.
+    /// `#pragma`: kept in the output as it is, and recorded; `#pragma once` also marks the file
+    /// as not to be entered again.
     fn do_pragma(&mut self, start: usize, hash: Tok, name: Tok) {
         let toks = self.lex_rest();
         if toks.len() == 1 && self.interner.get(toks[0].sym) == "once" {
             let id = self.top_id();
             self.once.insert(id);
-            self.finish_directive(start);
-            return;
         }
         let text = self.spelling_of(&toks);
         let span = match (toks.first(), toks.last()) {

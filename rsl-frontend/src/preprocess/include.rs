@@ -256,3 +256,22 @@ impl Pp<'_> {
         chain
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn normalize_folds_dots_lexically() {
+        assert_eq!(normalize(Path::new("a/./b/../c.h")), PathBuf::from("a/c.h"));
+        assert_eq!(normalize(Path::new("./x.h")), PathBuf::from("x.h"));
+        assert_eq!(
+            normalize(Path::new("../up/x.h")),
+            PathBuf::from("../up/x.h")
+        );
+        assert_eq!(normalize(Path::new("a/../../x.h")), PathBuf::from("../x.h"));
+        assert_eq!(normalize(Path::new("/r/../x.h")), PathBuf::from("/x.h"));
+        assert_eq!(folder(Path::new("main.sl")), PathBuf::new());
+        assert_eq!(folder(Path::new("s/main.sl")), PathBuf::from("s"));
+    }
+}

@@ -25,7 +25,8 @@
 //! - `#line` changes the *presumed* position only: the values of `__LINE__` and `__FILE__` and
 //!   the markers written by [`with_line_markers`]. Diagnostics and the source map keep pointing
 //!   at the physical file and line, which is where the user can find the text.
-//! - Backslash-newline splices (also before CRLF), comments (each becomes one space), CRLF line
+//! - Backslash-newline splices (also before CRLF), comments (each becomes one space; the
+//!   newlines inside a block comment are written at the end of its line, see below), CRLF line
 //!   endings, a missing final newline, NUL bytes and other stray characters (passed on to the
 //!   parser).
 //!
