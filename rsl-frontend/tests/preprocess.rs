@@ -532,6 +532,13 @@ fn spacing_before_an_invocation_is_kept() {
 }
 
 #[test]
+fn line_of_arguments_and_of_bodies() {
+    // A body's `__LINE__` is the line of the invocation; an argument's, its own line.
+    let r = run("#define L() __LINE__\n#define ID(x) x\nL(\n) ID(\n__LINE__)\n");
+    assert_eq!(r.text(), "\n\n3 5\n\n\n");
+}
+
+#[test]
 fn rescan_ambiguity_resolves_as_gcc_does() {
     // C leaves open whether this gives `2*9*g` or `2*f(9)`; GCC (and we) give the first.
     let r = run("#define f(a) a*g\n#define g(a) f(a)\nf(2)(9)\n");
@@ -729,6 +736,96 @@ fn deeply_nested_if_expression_is_an_error() {
         "main.sl:1:262: error: preprocessor expression nested too deeply\n"
     );
     assert_eq!(r.text(), "\n\n\n");
+}
+
+/// Random mixes of directive, macro and lexical fragments (fixed seed): each run must end, keep
+/// its map inside the text, and resolve every position.
+#[test]
+fn random_fragments_never_panic() {
+    const PIECES: &[&str] = &[
+        "#define ",
+        "#undef ",
+        "#if ",
+        "#ifdef ",
+        "#elif ",
+        "#else",
+        "#endif",
+        "#include \"a.h\"",
+        "#line 3",
+        "# 5 \"q\"",
+        "#pragma x",
+        "#error e",
+        "F",
+        "G",
+        "x",
+        "(",
+        ")",
+        ",",
+        "##",
+        "#",
+        "\"",
+        "'",
+        "/*",
+        "*/",
+        "//",
+        "\\\n",
+        "\n",
+        "\n",
+        " ",
+        "\r\n",
+        "__VA_ARGS__",
+        "...",
+        "defined",
+        "1",
+        "0",
+        "/",
+        "\0",
+        "é",
+        "__LINE__",
+        "__FILE__",
+        "F(x)",
+        "G(a,b)",
+        "a ## b",
+        "#x",
+        "+",
+        "?",
+        ":",
+        "0x",
+        "1e+",
+        ".",
+        "\\",
+    ];
+    let mut seed: u64 = 0x9e37_79b9_7f4a_7c15;
+    let mut next = move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        seed
+    };
+    let mut pick = |n: usize| -> String {
+        (0..n)
+            .map(|_| PIECES[(next() % PIECES.len() as u64) as usize])
+            .collect()
+    };
+    quick(Duration::from_secs(30), || {
+        for _ in 0..400 {
+            let main = pick(60);
+            let header = pick(30);
+            let r = run_with(&main, &[("a.h", header.as_str())], &Options::default());
+            let len = r.text().len() as u32;
+            for seg in r.out.map.segments() {
+                assert!(
+                    seg.out + seg.len <= len,
+                    "segment past the text for {main:?}"
+                );
+            }
+            for p in 0..len {
+                let span = r.out.map.resolve(Span::new(p, p + 1));
+                assert!(span.lo as usize <= r.files.get(span.file).text.len());
+            }
+            let _ = with_line_markers(&r.out, &r.files);
+        }
+    });
 }
 
 // ---------------------------------------------------------------------------- speed

@@ -42,7 +42,9 @@
 //!
 //! # Predefined macros
 //! - `__RSLC__` is `1`: it identifies this compiler, for code that must know.
-//! - `__FILE__` and `__LINE__` are computed where they are used (after `#line`).
+//! - `__FILE__` and `__LINE__` are computed where they are used (after `#line`): `__LINE__`
+//!   is the line where the `__LINE__` token itself stands, or, when a macro body produced it,
+//!   the line where the outermost invocation starts.
 //! - No renderer switches (`BMRT`, `PRMAN`, `AQSIS`, `DELIGHT`, ...) are defined: this compiler
 //!   is none of those renderers, and claiming to be one would select code paths written for
 //!   their private extensions. A user who wants such a code path passes `-D`.
@@ -60,7 +62,7 @@
 //! `_Pragma`, `__VA_OPT__`, the GNU comma deletion `, ## __VA_ARGS__` and named variadic
 //! parameters (`args...`), `__has_include`, `#include_next`, `#ident`, `#assert`, trigraphs and
 //! digraphs. Directives inside the arguments of a macro invocation end the argument list (an
-//! error), where C leaves the behaviour undefined.
+//! error); C leaves this undefined, GCC processes them.
 
 mod cond;
 mod directive;
