@@ -7,8 +7,13 @@
 //!
 //! The builtin functions, the predefined globals and the RSL 2.0 method names live in
 //! [`crate::builtins`], which also resolves overloaded calls.
+//!
+//! On these foundations, [`check`] turns the AST into the [`typed_ast`], with every message
+//! it can report worded in [`messages`].
 
+pub mod check;
 pub mod conversions;
+pub mod messages;
 pub mod operators;
 pub mod typed_ast;
 pub mod types;
