@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 
 use crate::diag::Diagnostics;
 use crate::preprocess::{self, Expanded, FileLoader};
+use crate::sema::typed_ast::Program;
 use crate::source::{FileId, SourceFiles};
 use crate::syntax::{self, ast};
 
@@ -87,6 +88,57 @@ fn parse_loaded(
         Some(syntax::parse(&expanded.text, &expanded.map, &mut diags))
     };
     Parsed { files, main, expanded, unit, diags }
+}
+
+/// Everything known about one file after the checker: the parse, and the typed program.
+#[derive(Debug)]
+pub struct Checked {
+    /// Preprocessing and parsing; `parsed.diags` also holds the checker's diagnostics.
+    pub parsed: Parsed,
+    /// `None` when a stage (preprocessing, parsing or checking) reported an error: the
+    /// stages after the checker do not run then.
+    pub program: Option<Program>,
+}
+
+impl Checked {
+    pub fn has_errors(&self) -> bool {
+        self.parsed.diags.has_errors()
+    }
+
+    pub fn diags(&self) -> &Diagnostics {
+        &self.parsed.diags
+    }
+}
+
+/// Runs the checker on a parsed file, unless preprocessing or parsing reported an error.
+pub fn check_parsed(mut parsed: Parsed) -> Checked {
+    let program = match &parsed.unit {
+        Some(unit) if !parsed.diags.has_errors() => {
+            let program = crate::sema::check::check(unit, &parsed.expanded.map, &mut parsed.diags);
+            (!parsed.diags.has_errors()).then_some(program)
+        }
+        _ => None,
+    };
+    Checked { parsed, program }
+}
+
+/// Preprocesses, parses and checks a file from disk (or from `loader`).
+pub fn check_file(
+    path: &Path,
+    opts: &preprocess::Options,
+    loader: &mut dyn FileLoader,
+) -> io::Result<Checked> {
+    parse_file(path, opts, loader).map(check_parsed)
+}
+
+/// Preprocesses, parses and checks text that is not on disk.
+pub fn check_text(
+    name: &str,
+    text: String,
+    opts: &preprocess::Options,
+    loader: &mut dyn FileLoader,
+) -> Checked {
+    check_parsed(parse_text(name, text, opts, loader))
 }
 
 /// Stack size for [`on_compiler_stack`]. The parser and the passes after it limit nesting, so

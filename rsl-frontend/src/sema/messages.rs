@@ -106,6 +106,14 @@ pub fn param_needs_default(name: &str) -> String {
     format!("shader parameter `{name}` needs a default value (`= ...`)")
 }
 
+pub fn hides_global(name: &str, kind: ShaderKind) -> String {
+    format!(
+        "this `{name}` hides the predefined variable `{name}` of {} until the end of the \
+         block; choose another name",
+        a_kind(kind)
+    )
+}
+
 pub fn param_in_default(name: &str) -> String {
     format!(
         "the default of a shader parameter cannot use the parameter `{name}`: defaults are \
@@ -150,10 +158,6 @@ pub fn this_outside_class() -> String {
 }
 
 // ---------------------------------------------------------------------- declarations
-
-pub fn missing_type(name: &str) -> String {
-    format!("`{name}` is declared without a type; assuming float (write `float {name}`)")
-}
 
 pub fn void_variable(name: &str) -> String {
     format!("`{name}` cannot be void: only functions return void")
@@ -542,11 +546,7 @@ pub fn ambiguous_result(name: &str, chosen: Type, results: &[Type]) -> String {
 }
 
 pub fn argument_type(index: usize, name: &str, from: Type, to: Type) -> String {
-    format!(
-        "argument {index} of {name}: {} cannot be converted to {to} ({})",
-        a_type(from),
-        conversion_error(from, to)
-    )
+    format!("argument {index} of {name}: {}", conversion_error(from, to))
 }
 
 pub fn output_arg_type(index: usize, name: &str, from: Type, to: Type) -> String {

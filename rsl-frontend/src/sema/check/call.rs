@@ -73,6 +73,37 @@ fn slot_type(sigs: &[&Signature], i: usize, nargs: usize) -> Option<Type> {
     found
 }
 
+/// The conversions of a match, worst first (the resolver's ranking key).
+fn cost(args: &[ArgMatch]) -> Vec<crate::sema::Conversion> {
+    let mut v: Vec<_> = args.iter().map(|a| a.conversion).collect();
+    v.sort_unstable_by(|a, b| b.cmp(a));
+    v
+}
+
+/// User functions that fit the call exactly as well as the chosen one but take other
+/// parameter types. The resolver lets table order decide between candidates that differ
+/// only in which point-like type a parameter has, which suits the builtin table; for user
+/// functions (`pick(point, vector)` and `pick(vector, point)` called with two points) the
+/// call is ambiguous. Candidates that differ only in their result type stay decided by the
+/// context or by order.
+fn rivals(cands: &[&Signature], types: &[Type], want: Option<Type>, chosen: &Chosen) -> Vec<usize> {
+    let best = cost(&chosen.args);
+    let mine = &cands[chosen.index].params;
+    let rank = |t: Type| want.map(|w| crate::sema::convert(t, w));
+    cands
+        .iter()
+        .enumerate()
+        .filter(|&(i, c)| {
+            i != chosen.index
+                && (c.params.len() != mine.len()
+                    || c.params.iter().zip(mine).any(|(p, q)| p.ty != q.ty))
+                && builtins::resolve::match_candidate(*c, types, want)
+                    .is_ok_and(|m| cost(&m.args) == best && rank(m.result) == rank(chosen.result))
+        })
+        .map(|(i, _)| i)
+        .collect()
+}
+
 impl Checker<'_> {
     pub(super) fn call(
         &mut self,
@@ -125,6 +156,18 @@ impl Checker<'_> {
             match res {
                 Resolution::Found(m) => {
                     let chosen = detach(&m, &cands);
+                    let rivals = if chosen.by_default {
+                        rivals(&cands, &types, want, &chosen)
+                    } else {
+                        Vec::new()
+                    };
+                    if !rivals.is_empty() {
+                        let mut list = vec![cands[chosen.index].to_string()];
+                        list.extend(rivals.iter().map(|&i| cands[i].to_string()));
+                        self.flush_all(checked);
+                        self.error(callee.span, msg::ambiguous_call(name, &list, &types));
+                        return Typed::bad(want.unwrap_or(Type::FLOAT), span);
+                    }
                     let f = user[chosen.index];
                     return self.finish_user(f, callee, args, checked, chosen, want, span);
                 }
@@ -172,12 +215,24 @@ impl Checker<'_> {
         args: &[ast::Expr],
         checked: Vec<Arg>,
         chosen: &Chosen,
+        sig: &Signature,
     ) -> Vec<Typed> {
         let mut out = Vec::with_capacity(checked.len());
         for (i, a) in checked.into_iter().enumerate() {
-            let target = chosen.args.get(i).map(|m| m.target);
-            let again = match target {
-                Some(t @ Type::Base(_)) if a.typed.flexible && self.budget > 0 => Some(t),
+            // Only a parameter of a declared type gives the argument a context (not `any`,
+            // `T` or the value of a "name", value pair).
+            let declared = match chosen.args.get(i).map(|m| m.role) {
+                Some(ArgRole::Param(k)) => sig.params.get(k).map(|p| p.ty),
+                Some(ArgRole::Repeat) => match sig.rest {
+                    Rest::Repeat(t) => Some(t),
+                    _ => None,
+                },
+                _ => None,
+            };
+            let again = match declared {
+                Some(SigType::Type(t @ Type::Base(_))) if a.typed.flexible && self.budget > 0 => {
+                    Some(t)
+                }
                 _ => None,
             };
             match again {
@@ -206,8 +261,8 @@ impl Checker<'_> {
         want: Option<Type>,
         span: Span,
     ) -> Typed {
-        let typed = self.settle_args(args, checked, &chosen);
         let sig = self.sigs[f.0 as usize].clone();
+        let typed = self.settle_args(args, checked, &chosen, &sig);
         let types: Vec<Type> = typed.iter().map(Typed::ty).collect();
         if let Ok(m) = builtins::resolve::match_candidate(&sig, &types, None) {
             chosen.args = m.args;
@@ -420,7 +475,7 @@ impl Checker<'_> {
             self.error(callee.span, m);
             return Typed::bad(want.unwrap_or(chosen.result), span);
         }
-        let typed = self.settle_args(args, checked, &chosen);
+        let typed = self.settle_args(args, checked, &chosen, &b.sig);
         let types: Vec<Type> = typed.iter().map(Typed::ty).collect();
         let mut chosen = chosen;
         if let Ok(m) = builtins::resolve::match_candidate(b, &types, want) {

@@ -54,7 +54,7 @@ fn const_value(e: &ast::Expr) -> Result<f64, NotConst> {
 
 impl Checker<'_> {
     /// The base type and declared class of a type as written. A missing type name (after a
-    /// storage class) is read as float, with a warning naming `what`.
+    /// storage class) is read as float.
     pub(super) fn type_spec(
         &mut self,
         ts: &ast::TypeSpec,
@@ -62,10 +62,8 @@ impl Checker<'_> {
     ) -> (BaseType, Option<Class>) {
         let class = ts.class.map(Class::from_storage);
         let base = match ts.name {
-            None => {
-                self.warning(ts.span, msg::missing_type(what));
-                BaseType::Float
-            }
+            // The parser warned about the missing type name.
+            None => BaseType::Float,
             Some(TypeName::Void) => {
                 self.error(ts.span, msg::void_variable(what));
                 BaseType::Float
@@ -249,7 +247,7 @@ impl Checker<'_> {
         if self.ctx.role == Role::Shader {
             if let Some(kind) = self.ctx.kind {
                 if crate::builtins::global(kind, name).is_some() {
-                    self.error(id.span, msg::redeclares_global(name, kind));
+                    self.warning(id.span, msg::hides_global(name, kind));
                 }
             }
         }
@@ -287,7 +285,7 @@ impl Checker<'_> {
                         let ty = self.var(g).ty;
                         if ty.base() != Some(base) && ty.element() != Some(base) {
                             self.error(
-                                d.ty.span,
+                                decl.name.span,
                                 msg::extern_type_mismatch(name, Type::Base(base), ty),
                             );
                         }
@@ -299,6 +297,16 @@ impl Checker<'_> {
             };
             let Some(target) = target else {
                 self.error(decl.name.span, msg::extern_unknown(name));
+                // A stand-in, so that the uses of the name report nothing more.
+                let v = self.new_var(Var {
+                    name: name.to_string(),
+                    ty: Type::Base(base),
+                    class,
+                    kind: VarKind::Local,
+                    output: false,
+                    span: decl.name.span,
+                });
+                self.declare_var(name, v);
                 continue;
             };
             let declared = match (decl.array.is_some(), outer_ty) {
@@ -311,7 +319,7 @@ impl Checker<'_> {
                 (a, b) => a == b,
             };
             if !same {
-                self.error(d.ty.span, msg::extern_type_mismatch(name, declared, outer_ty));
+                self.error(decl.name.span, msg::extern_type_mismatch(name, declared, outer_ty));
             }
             if self.lookup_var_here(name).is_some() {
                 self.error(decl.name.span, msg::already_declared(name));

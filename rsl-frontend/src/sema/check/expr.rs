@@ -121,16 +121,17 @@ impl Checker<'_> {
             let ty = self.var(v).ty;
             return Typed::new(ExprKind::Var(v), ty, span);
         }
-        self.unknown_variable(id);
+        self.unknown_variable(id, false);
         Typed::bad(Type::FLOAT, span)
     }
 
-    /// Reports a name that denotes no variable here, as precisely as possible.
-    pub(super) fn unknown_variable(&mut self, id: &ast::Ident) {
+    /// Reports a name that denotes no variable here (to be read, or written when `write`),
+    /// as precisely as possible.
+    pub(super) fn unknown_variable(&mut self, id: &ast::Ident, write: bool) {
         let name = id.name.as_str();
         if let Some(kind) = self.ctx.kind {
             if crate::builtins::is_global_anywhere(name) {
-                self.error(id.span, msg::global_not_in_kind(name, false, kind, None));
+                self.error(id.span, msg::global_not_in_kind(name, write, kind, None));
                 return;
             }
         }

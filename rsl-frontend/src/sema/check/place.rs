@@ -68,7 +68,7 @@ impl Checker<'_> {
             None => match self.global_var(&id.name) {
                 Some(v) => v,
                 None => {
-                    self.unknown_variable(id);
+                    self.unknown_variable(id, true);
                     return None;
                 }
             },
