@@ -19,3 +19,6 @@ mod corpus;
 
 #[path = "check/typed.rs"]
 mod typed;
+
+#[path = "check/robust.rs"]
+mod robust;

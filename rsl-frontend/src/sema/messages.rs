@@ -281,6 +281,17 @@ pub fn undefined_variable(name: &str, suggestion: Option<&str>, is_function: boo
     }
 }
 
+pub fn needs_extern(name: &str, ty: Type) -> String {
+    let decl = match ty {
+        Type::Array(b, _) => format!("{b} {name}[]"),
+        t => format!("{t} {name}"),
+    };
+    format!(
+        "`{name}` is a variable of an enclosing scope: a function sees it only through \
+         `extern {decl};`"
+    )
+}
+
 pub fn used_outside_declaration(name: &str, later: bool) -> String {
     if later {
         format!("`{name}` is used before it is declared")
@@ -495,6 +506,12 @@ pub fn unknown_function(name: &str, suggestion: Option<&str>) -> String {
         Some(s) => format!("unknown function `{name}` (did you mean `{s}`?)"),
         None => format!("unknown function `{name}`"),
     }
+}
+
+pub fn function_defined_later(name: &str) -> String {
+    format!(
+        "function `{name}` is used before it is defined; define functions before the code that calls them"
+    )
 }
 
 pub fn variable_called(name: &str) -> String {

@@ -290,6 +290,16 @@ fn undefined_names() {
 }
 
 #[test]
+fn enclosing_variables_need_extern() {
+    expect(
+        &surface("    float k = 1;\n    float f() { return k; }\n    Ci = f();\n"),
+        &[
+            "t.sl:4:24: error: `k` is a variable of an enclosing scope: a function sees it only through `extern float k;`",
+        ],
+    );
+}
+
+#[test]
 fn used_outside_its_declaration() {
     expect(
         &surface("    Ci = later;\n    float later = 1;\n"),
@@ -526,6 +536,12 @@ fn unknown_functions() {
     expect(
         &surface("    float k = 1;\n    Ci = k(2);\n"),
         &["t.sl:4:10: error: `k` is a variable, not a function"],
+    );
+    expect(
+        "surface s()\n{\n    Ci = later();\n}\nfloat later() { return 1; }\n",
+        &[
+            "t.sl:3:10: error: function `later` is used before it is defined; define functions before the code that calls them",
+        ],
     );
 }
 

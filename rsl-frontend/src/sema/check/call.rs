@@ -192,9 +192,20 @@ impl Checker<'_> {
 
     fn unknown_function(&mut self, callee: &ast::Ident) {
         let name = callee.name.as_str();
-        if self.lookup_var(name).is_some() || self.global_var(name).is_some() {
+        let global = match self.ctx.kind {
+            Some(k) => crate::builtins::global(k, name).is_some(),
+            None => super::shader::any_kind_global(name).is_some(),
+        };
+        if self.lookup_var(name).is_some() || global {
             self.error(callee.span, msg::variable_called(name));
             return;
+        }
+        if let Some(&at) = self.file_functions.get(name) {
+            if at.lo > callee.span.lo {
+                let m = msg::function_defined_later(name);
+                self.error_at(callee.span, m, at, msg::defined_here());
+                return;
+            }
         }
         let mut names = self.visible_func_names();
         names.extend(builtins().iter().map(|b| b.name().to_string()));

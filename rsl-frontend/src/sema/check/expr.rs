@@ -135,6 +135,11 @@ impl Checker<'_> {
                 return;
             }
         }
+        if let Some(outer) = self.lookup_extern(name) {
+            let ty = self.var(outer).ty;
+            self.error(id.span, msg::needs_extern(name, ty));
+            return;
+        }
         if self.ctx.role == Role::Default && self.ctx.unit_params.iter().any(|p| p == name) {
             self.error(id.span, msg::param_in_default(name));
             return;

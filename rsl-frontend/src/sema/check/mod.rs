@@ -55,6 +55,11 @@ use shader::Summary;
 pub fn check(unit: &ast::SourceUnit, map: &SourceMap, diags: &mut Diagnostics) -> Program {
     let mut c = Checker::new(map);
     for item in &unit.items {
+        if let ast::Item::Function(f) = item {
+            c.file_functions.entry(f.name.name.clone()).or_insert(f.name.span);
+        }
+    }
+    for item in &unit.items {
         c.budget = RECHECK_BUDGET;
         c.item(item);
     }
@@ -90,6 +95,9 @@ pub(crate) struct Checker<'a> {
     active: Vec<FuncId>,
     /// Names of the shaders and classes defined so far, with where.
     unit_names: HashMap<String, Span>,
+    /// Every top-level function of the file, with where it is defined (to tell "defined
+    /// later" from "unknown").
+    file_functions: HashMap<String, Span>,
 }
 
 impl<'a> Checker<'a> {
@@ -108,6 +116,7 @@ impl<'a> Checker<'a> {
             budget: RECHECK_BUDGET,
             active: Vec::new(),
             unit_names: HashMap::new(),
+            file_functions: HashMap::new(),
         }
     }
 
