@@ -97,6 +97,7 @@ fn every_bad_input_fails_at_the_expected_place() {
     let files = sl_files(&dir);
     assert!(files.len() >= 25, "too few bad inputs: {}", files.len());
     let mut snapshot = String::new();
+    let mut wrong: Vec<String> = Vec::new();
     for path in files {
         let p = parse(&path);
         let first = p
@@ -107,19 +108,22 @@ fn every_bad_input_fails_at_the_expected_place() {
         let file = p.files.get(first.primary.span.file);
         let (line, col) = file.line_col(first.primary.span.lo);
         let expected = expectation(&path);
-        assert_eq!(
-            (line, col),
-            expected,
-            "{}: first error at the wrong place:\n{}",
-            path.display(),
-            errors_text(&p)
-        );
+        if (line, col) != expected {
+            wrong.push(format!(
+                "{}: expected {}:{}, first error at {line}:{col}:\n{}",
+                path.display(),
+                expected.0,
+                expected.1,
+                errors_text(&p)
+            ));
+        }
         let name = path.file_name().unwrap().to_string_lossy();
         snapshot.push_str(&format!("==> {name}\n"));
         let rich = render_all(&p.files, p.diags.iter(), RenderStyle::Rich);
         // Paths differ between machines: show them relative to the repository.
         snapshot.push_str(&rich.replace(&format!("{}/", root().display()), ""));
     }
+    assert!(wrong.is_empty(), "{} bad inputs fail elsewhere:\n{}", wrong.len(), wrong.join("\n"));
     insta::assert_snapshot!("bad_inputs", snapshot);
 }
 

@@ -8,7 +8,7 @@
 
 pub mod builtins;
 pub mod diag;
-// pub mod driver;
+pub mod driver;
 pub mod ir;
 pub mod preprocess;
 pub mod sema;

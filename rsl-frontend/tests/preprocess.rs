@@ -21,10 +21,7 @@ struct MemLoader(HashMap<PathBuf, String>);
 
 impl FileLoader for MemLoader {
     fn load(&mut self, path: &Path) -> std::io::Result<String> {
-        self.0
-            .get(path)
-            .cloned()
-            .ok_or_else(|| std::io::Error::from(std::io::ErrorKind::NotFound))
+        self.0.get(path).cloned().ok_or_else(|| std::io::Error::from(std::io::ErrorKind::NotFound))
     }
 }
 
@@ -66,20 +63,11 @@ impl Run {
 fn run_with(main: &str, others: &[(&str, &str)], opts: &Options) -> Run {
     let mut files = SourceFiles::new();
     let main_id = files.add("main.sl", "main.sl", main.to_string());
-    let mut loader = MemLoader(
-        others
-            .iter()
-            .map(|(p, t)| (PathBuf::from(p), t.to_string()))
-            .collect(),
-    );
+    let mut loader =
+        MemLoader(others.iter().map(|(p, t)| (PathBuf::from(p), t.to_string())).collect());
     let mut diags = Diagnostics::new();
     let out = preprocess(&mut files, main_id, opts, &mut loader, &mut diags);
-    Run {
-        files,
-        main: main_id,
-        diags,
-        out,
-    }
+    Run { files, main: main_id, diags, out }
 }
 
 fn run(main: &str) -> Run {
@@ -89,9 +77,7 @@ fn run(main: &str) -> Run {
 // ---------------------------------------------------------------------------- fixtures
 
 fn fixture_dir(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("tests/preprocess")
-        .join(name)
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/preprocess").join(name)
 }
 
 /// Every file under `dir`, by path relative to it.
@@ -134,14 +120,8 @@ fn fixture(name: &str) {
     read_tree(&dir, Path::new(""), &mut tree);
     let main = tree.remove(Path::new("main.sl")).expect("main.sl");
     let opts = parse_options(tree.get(Path::new("options")).map_or("", String::as_str));
-    let expected = tree
-        .get(Path::new("expected.out"))
-        .cloned()
-        .expect("expected.out");
-    let expected_diags = tree
-        .get(Path::new("expected.diags"))
-        .cloned()
-        .unwrap_or_default();
+    let expected = tree.get(Path::new("expected.out")).cloned().expect("expected.out");
+    let expected_diags = tree.get(Path::new("expected.diags")).cloned().unwrap_or_default();
     let mut files = SourceFiles::new();
     let main_id = files.add("main.sl", "main.sl", main);
     let mut diags = Diagnostics::new();
@@ -313,20 +293,14 @@ fn binary_garbage_passes_through() {
 fn pragmas_are_kept_and_recorded() {
     let src = "#pragma nolint\n  #  pragma   annotation  \"é\" /* c */ 1\nx\n#if 0\n#pragma skipped\n#endif\n";
     let r = run(src);
-    assert_eq!(
-        r.text(),
-        "#pragma nolint\n  #  pragma   annotation  \"é\"   1\nx\n\n\n\n"
-    );
+    assert_eq!(r.text(), "#pragma nolint\n  #  pragma   annotation  \"é\"   1\nx\n\n\n\n");
     let texts: Vec<&str> = r.out.pragmas.iter().map(|p| p.text.as_str()).collect();
     assert_eq!(texts, ["nolint", "annotation  \"é\" 1"]);
     // The span covers the text after `pragma`.
     let p = &r.out.pragmas[1];
     let f = r.files.get(p.span.file);
     assert_eq!(f.line_col(p.span.lo), (2, 15));
-    assert_eq!(
-        &f.text[p.span.lo as usize..p.span.hi as usize],
-        "annotation  \"é\" /* c */ 1"
-    );
+    assert_eq!(&f.text[p.span.lo as usize..p.span.hi as usize], "annotation  \"é\" /* c */ 1");
 }
 
 #[test]
@@ -427,29 +401,17 @@ fn files_read_lists_each_file_once_main_first() {
     let dir = fixture_dir("include_basic");
     let main_path = dir.join("main.sl");
     let mut files = SourceFiles::new();
-    let main = files.add(
-        &main_path,
-        "main.sl",
-        std::fs::read_to_string(&main_path).unwrap(),
-    );
-    let opts = Options {
-        include_dirs: vec![dir.join("inc"), dir.join("inc2")],
-        ..Options::default()
-    };
+    let main = files.add(&main_path, "main.sl", std::fs::read_to_string(&main_path).unwrap());
+    let opts =
+        Options { include_dirs: vec![dir.join("inc"), dir.join("inc2")], ..Options::default() };
     let mut diags = Diagnostics::new();
     let out = preprocess(&mut files, main, &opts, &mut FsLoader, &mut diags);
     assert!(diags.is_empty());
-    let expected: Vec<PathBuf> = [
-        "main.sl",
-        "local.h",
-        "inc/sys.h",
-        "inc2/only2.h",
-        "sub/deep.h",
-        "sub/sibling.h",
-    ]
-    .iter()
-    .map(|p| dir.join(p))
-    .collect();
+    let expected: Vec<PathBuf> =
+        ["main.sl", "local.h", "inc/sys.h", "inc2/only2.h", "sub/deep.h", "sub/sibling.h"]
+            .iter()
+            .map(|p| dir.join(p))
+            .collect();
     assert_eq!(out.files_read, expected);
     // The display names are relative to the main file's name.
     assert_eq!(files.get(FileId(main.0 + 5)).name, "sub/deep.h");
@@ -464,10 +426,7 @@ fn predefined_macros_are_only_rslc() {
 
 #[test]
 fn bad_command_line_names_are_reported_there() {
-    let opts = Options {
-        defines: vec![("3X".into(), None)],
-        ..Options::default()
-    };
+    let opts = Options { defines: vec![("3X".into(), None)], ..Options::default() };
     let r = run_with("x\n", &[], &opts);
     assert_eq!(
         r.diags(),
@@ -510,10 +469,7 @@ fn redefinition_points_at_the_previous_definition() {
 fn unterminated_invocation_at_end_of_file() {
     let r = run("#define F(x) x\nF(1,\n2");
     assert_eq!(r.text(), "\nF\n\n");
-    assert_eq!(
-        r.diags(),
-        "main.sl:2:1: error: unterminated argument list invoking macro `F`\n"
-    );
+    assert_eq!(r.diags(), "main.sl:2:1: error: unterminated argument list invoking macro `F`\n");
 }
 
 #[test]
@@ -525,10 +481,7 @@ fn tokens_do_not_paste_across_expansions() {
 
 #[test]
 fn spacing_before_an_invocation_is_kept() {
-    assert_eq!(
-        run("#define V 1\n    Ci  =\tV  *  2;\n").text(),
-        "\n    Ci  =\t1  *  2;\n"
-    );
+    assert_eq!(run("#define V 1\n    Ci  =\tV  *  2;\n").text(), "\n    Ci  =\t1  *  2;\n");
 }
 
 #[test]
@@ -554,10 +507,7 @@ fn invocations_do_not_continue_past_the_end_of_a_file() {
         &Options::default(),
     );
     assert_eq!(r.text(), "\n\nF\n2)\n\nF\n(3)\n");
-    assert_eq!(
-        r.diags(),
-        "open.h:2:1: error: unterminated argument list invoking macro `F`\n"
-    );
+    assert_eq!(r.diags(), "open.h:2:1: error: unterminated argument list invoking macro `F`\n");
 }
 
 #[test]
@@ -665,17 +615,13 @@ fn exponential_includes_end_with_an_error() {
         ));
     }
     others.push(("h30.h".into(), String::new()));
-    let refs: Vec<(&str, &str)> = others
-        .iter()
-        .map(|(a, b)| (a.as_str(), b.as_str()))
-        .collect();
+    let refs: Vec<(&str, &str)> = others.iter().map(|(a, b)| (a.as_str(), b.as_str())).collect();
     let r = quick(Duration::from_secs(20), || {
         run_with("#include \"h0.h\"\n", &refs, &Options::default())
     });
     assert_eq!(r.diags.error_count(), 1);
     assert!(
-        r.diags()
-            .contains("error: more than 10000 `#include`s in one compilation"),
+        r.diags().contains("error: more than 10000 `#include`s in one compilation"),
         "{}",
         r.diags()
     );
@@ -683,34 +629,20 @@ fn exponential_includes_end_with_an_error() {
 
 #[test]
 fn ten_thousand_nested_ifs() {
-    let src = format!(
-        "{}x\n{}",
-        "#if 1\n".repeat(10_000),
-        "#endif\n".repeat(10_000)
-    );
+    let src = format!("{}x\n{}", "#if 1\n".repeat(10_000), "#endif\n".repeat(10_000));
     let r = quick(Duration::from_secs(10), || run(&src));
-    assert_eq!(
-        r.text(),
-        format!("{}x\n{}", "\n".repeat(10_000), "\n".repeat(10_000))
-    );
+    assert_eq!(r.text(), format!("{}x\n{}", "\n".repeat(10_000), "\n".repeat(10_000)));
     assert_eq!(r.diags(), "");
     // Unterminated: one error per open `#if`, the outermost first.
     let src = format!("{}x\n", "#if 1\n".repeat(10_000));
     let r = quick(Duration::from_secs(10), || run(&src));
     assert_eq!(r.diags.error_count(), 10_000);
-    assert!(
-        r.diags()
-            .starts_with("main.sl:1:2: error: unterminated `#if`\nmain.sl:2:2: error")
-    );
+    assert!(r.diags().starts_with("main.sl:1:2: error: unterminated `#if`\nmain.sl:2:2: error"));
 }
 
 #[test]
 fn deeply_nested_invocations_end_with_an_error() {
-    let src = format!(
-        "#define F(x) x\n{}1{}\n",
-        "F(".repeat(10_000),
-        ")".repeat(10_000)
-    );
+    let src = format!("#define F(x) x\n{}1{}\n", "F(".repeat(10_000), ")".repeat(10_000));
     let r = quick(Duration::from_secs(10), || run(&src));
     assert_eq!(
         r.diags(),
@@ -725,16 +657,9 @@ fn deeply_nested_invocations_end_with_an_error() {
 
 #[test]
 fn deeply_nested_if_expression_is_an_error() {
-    let src = format!(
-        "#if {}1{}\nx\n#endif\n",
-        "(".repeat(10_000),
-        ")".repeat(10_000)
-    );
+    let src = format!("#if {}1{}\nx\n#endif\n", "(".repeat(10_000), ")".repeat(10_000));
     let r = quick(Duration::from_secs(10), || run(&src));
-    assert_eq!(
-        r.diags(),
-        "main.sl:1:262: error: preprocessor expression nested too deeply\n"
-    );
+    assert_eq!(r.diags(), "main.sl:1:262: error: preprocessor expression nested too deeply\n");
     assert_eq!(r.text(), "\n\n\n");
 }
 
@@ -803,9 +728,7 @@ fn random_fragments_never_panic() {
         seed
     };
     let mut pick = |n: usize| -> String {
-        (0..n)
-            .map(|_| PIECES[(next() % PIECES.len() as u64) as usize])
-            .collect()
+        (0..n).map(|_| PIECES[(next() % PIECES.len() as u64) as usize]).collect()
     };
     quick(Duration::from_secs(30), || {
         for _ in 0..400 {
@@ -814,10 +737,7 @@ fn random_fragments_never_panic() {
             let r = run_with(&main, &[("a.h", header.as_str())], &Options::default());
             let len = r.text().len() as u32;
             for seg in r.out.map.segments() {
-                assert!(
-                    seg.out + seg.len <= len,
-                    "segment past the text for {main:?}"
-                );
+                assert!(seg.out + seg.len <= len, "segment past the text for {main:?}");
             }
             for p in 0..len {
                 let span = r.out.map.resolve(Span::new(p, p + 1));
@@ -841,9 +761,7 @@ fn big_shader() -> String {
         if n % 20 == 0 {
             s.push_str(&format!("    float m{n} = MIX(Ka, Kd, SCALE * {n});\n"));
         } else if n % 7 == 0 {
-            s.push_str(&format!(
-                "    /* step {n} */ Ci += color(s * {n}, t, 0.5); // note\n"
-            ));
+            s.push_str(&format!("    /* step {n} */ Ci += color(s * {n}, t, 0.5); // note\n"));
         } else {
             s.push_str(&format!("    float v{n} = noise(P * {n}.0) + Ka * Kd;\n"));
         }
@@ -877,16 +795,10 @@ fn a_two_thousand_line_shader_is_fast() {
     // SCALE's, `Ka`, `Kd`, ` * {n}` twice, and `;` which runs on into the next line).
     let macro_lines = (5..1999).filter(|n| n % 20 == 0).count();
     let comment_lines = (5..1999).filter(|n| n % 20 != 0 && n % 7 == 0).count();
-    assert_eq!(
-        r.out.map.segments().len(),
-        6 + 2 * comment_lines + 12 * macro_lines
-    );
+    assert_eq!(r.out.map.segments().len(), 6 + 2 * comment_lines + 12 * macro_lines);
     // Main line 21 (n = 20) follows the 4 lines of lib.h.
     let line = r.text().lines().nth(24).unwrap_or("");
-    assert_eq!(
-        line,
-        "    float m20 = ((Ka) * (1 - (2.5 * 20)) + (Kd) * (2.5 * 20));"
-    );
+    assert_eq!(line, "    float m20 = ((Ka) * (1 - (2.5 * 20)) + (Kd) * (2.5 * 20));");
 }
 
 #[test]

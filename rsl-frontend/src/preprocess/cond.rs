@@ -34,9 +34,7 @@ pub(crate) struct Cond {
 impl Pp<'_> {
     /// Whether lines are being skipped.
     pub fn skipping(&self) -> bool {
-        self.conds
-            .last()
-            .is_some_and(|c| c.state != CondState::Active)
+        self.conds.last().is_some_and(|c| c.state != CondState::Active)
     }
 
     /// Whether the top conditional belongs to the file being read.
@@ -55,18 +53,9 @@ impl Pp<'_> {
                 "if" => self.eval_if_line(directive, name),
                 _ => self.ifdef_line(directive, name) == (directive == "ifdef"),
             };
-            if taken {
-                CondState::Active
-            } else {
-                CondState::Waiting
-            }
+            if taken { CondState::Active } else { CondState::Waiting }
         };
-        self.conds.push(Cond {
-            state,
-            else_seen: false,
-            directive,
-            span,
-        });
+        self.conds.push(Cond { state, else_seen: false, directive, span });
     }
 
     pub fn do_elif(&mut self, name: &Tok) {
@@ -184,11 +173,7 @@ impl Pp<'_> {
         }
         let etoks: Vec<ETok> = expanded
             .iter()
-            .map(|t| ETok {
-                kind: t.kind,
-                text: self.interner.rc(t.sym),
-                span: self.tok_span(t),
-            })
+            .map(|t| ETok { kind: t.kind, text: self.interner.rc(t.sym), span: self.tok_span(t) })
             .collect();
         let mut warnings = Vec::new();
         let r = expr::eval(&etoks, end, &mut warnings);
@@ -219,27 +204,20 @@ impl Pp<'_> {
                     operand = pp.next_raw();
                 }
                 let Some(id) = operand.filter(|o| o.kind == Kind::Ident) else {
-                    let at = operand
-                        .as_ref()
-                        .map_or_else(|| pp.tok_span(&t), |o| pp.tok_span(o));
+                    let at = operand.as_ref().map_or_else(|| pp.tok_span(&t), |o| pp.tok_span(o));
                     return Err((Msg::DefinedNeedsIdent, at));
                 };
                 if paren {
                     match pp.next_raw() {
                         Some(r) if r.sym == sym::RPAREN => {}
                         other => {
-                            let at = other
-                                .as_ref()
-                                .map_or_else(|| pp.tok_span(&id), |o| pp.tok_span(o));
+                            let at =
+                                other.as_ref().map_or_else(|| pp.tok_span(&id), |o| pp.tok_span(o));
                             return Err((Msg::DefinedMissingParen, at));
                         }
                     }
                 }
-                let value = if pp.macros.get(id.sym).is_some() {
-                    sym::ONE
-                } else {
-                    sym::ZERO
-                };
+                let value = if pp.macros.get(id.sym).is_some() { sym::ONE } else { sym::ZERO };
                 out.push(Tok::made(value, Kind::Number, t.has(flag::WS), t.origin));
             }
             Ok(out)

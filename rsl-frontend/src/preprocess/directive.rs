@@ -19,9 +19,8 @@ impl Pp<'_> {
             return;
         };
         let name = self.lex_token(false);
-        let dname: Option<Rc<str>> = name
-            .filter(|t| t.kind == Kind::Ident)
-            .map(|t| self.interner.rc(t.sym));
+        let dname: Option<Rc<str>> =
+            name.filter(|t| t.kind == Kind::Ident).map(|t| self.interner.rc(t.sym));
         if self.skipping() {
             if let (Some(n), Some(d)) = (&name, dname.as_deref()) {
                 match d {
@@ -103,9 +102,7 @@ impl Pp<'_> {
             if old.is_builtin() {
                 self.report(Msg::RedefinedBuiltin(name), m.def);
             } else if !old.same_as(&m) {
-                let d = Msg::Redefined(name)
-                    .at(m.def)
-                    .with_label(old.def, "previous definition");
+                let d = Msg::Redefined(name).at(m.def).with_label(old.def, "previous definition");
                 self.report_diag(d);
             }
         }
@@ -159,15 +156,9 @@ impl Pp<'_> {
         let toks = self.lex_rest();
         let text = self.spelling_of(&toks);
         let lo = self.tok_span(hash);
-        let hi = toks
-            .last()
-            .map_or_else(|| self.here(), |t| self.tok_span(t));
+        let hi = toks.last().map_or_else(|| self.here(), |t| self.tok_span(t));
         let span = FileSpan::new(lo.file, lo.lo, hi.hi.max(lo.hi));
-        let msg = if error {
-            Msg::ErrorDirective(text)
-        } else {
-            Msg::WarningDirective(text)
-        };
+        let msg = if error { Msg::ErrorDirective(text) } else { Msg::WarningDirective(text) };
         self.report(msg, span);
     }
 

@@ -40,12 +40,7 @@ pub(crate) enum Msg {
     PasteAtEdge,
 
     // --- macro invocations
-    ArgCount {
-        name: String,
-        expected: usize,
-        given: usize,
-        variadic: bool,
-    },
+    ArgCount { name: String, expected: usize, given: usize, variadic: bool },
     UnterminatedArgs(String),
     InvalidPaste(String, String),
     ExpansionTooLarge(usize),
@@ -74,18 +69,9 @@ pub(crate) enum Msg {
     // --- #include
     IncludeExpectsName,
     IncludeEmptyName,
-    IncludeNotFound {
-        name: String,
-        searched: Vec<PathBuf>,
-    },
-    IncludeReadError {
-        path: PathBuf,
-        error: String,
-    },
-    IncludeTooDeep {
-        limit: usize,
-        chain: Vec<String>,
-    },
+    IncludeNotFound { name: String, searched: Vec<PathBuf> },
+    IncludeReadError { path: PathBuf, error: String },
+    IncludeTooDeep { limit: usize, chain: Vec<String> },
     TooManyIncludes(usize),
 
     // --- #line
@@ -139,12 +125,7 @@ impl Msg {
             }
             HashNotParam => "`#` is not followed by a macro parameter".into(),
             PasteAtEdge => "`##` cannot appear at either end of a macro body".into(),
-            ArgCount {
-                name,
-                expected,
-                given,
-                variadic,
-            } => format!(
+            ArgCount { name, expected, given, variadic } => format!(
                 "macro `{name}` takes {}{expected} argument{}, but {given} {} given",
                 if *variadic { "at least " } else { "" },
                 s_if_plural(*expected),
@@ -200,10 +181,7 @@ impl Msg {
                 format!("cannot read include file `{}`: {error}", path.display())
             }
             IncludeTooDeep { limit, chain } => {
-                format!(
-                    "#include nested more than {limit} levels deep: {}",
-                    chain.join(" -> ")
-                )
+                format!("#include nested more than {limit} levels deep: {}", chain.join(" -> "))
             }
             TooManyIncludes(n) => format!("more than {n} `#include`s in one compilation"),
             LineExpectsNumber(t) => format!("`#line` expects a line number, found {t}"),
@@ -223,23 +201,10 @@ mod tests {
 
     #[test]
     fn argument_counts_read_naturally() {
-        let m = Msg::ArgCount {
-            name: "F".into(),
-            expected: 2,
-            given: 1,
-            variadic: false,
-        };
+        let m = Msg::ArgCount { name: "F".into(), expected: 2, given: 1, variadic: false };
         assert_eq!(m.text(), "macro `F` takes 2 arguments, but 1 was given");
-        let m = Msg::ArgCount {
-            name: "G".into(),
-            expected: 1,
-            given: 0,
-            variadic: true,
-        };
-        assert_eq!(
-            m.text(),
-            "macro `G` takes at least 1 argument, but 0 were given"
-        );
+        let m = Msg::ArgCount { name: "G".into(), expected: 1, given: 0, variadic: true };
+        assert_eq!(m.text(), "macro `G` takes at least 1 argument, but 0 were given");
     }
 
     #[test]
@@ -248,9 +213,6 @@ mod tests {
             name: "a.h".into(),
             searched: vec![PathBuf::new(), PathBuf::from("inc")],
         };
-        assert_eq!(
-            m.text(),
-            "cannot find include file `a.h`; searched `.`, `inc`"
-        );
+        assert_eq!(m.text(), "cannot find include file `a.h`; searched `.`, `inc`");
     }
 }

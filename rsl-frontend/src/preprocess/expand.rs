@@ -234,11 +234,7 @@ impl Pp<'_> {
         if ok {
             return Some(args);
         }
-        let given = if n == 0 && given == 1 && args[0].is_empty() {
-            0
-        } else {
-            given
-        };
+        let given = if n == 0 && given == 1 && args[0].is_empty() { 0 } else { given };
         let msg = Msg::ArgCount {
             name: self.interner.get(name.sym).to_string(),
             expected: if variadic { n - 1 } else { n },
@@ -246,9 +242,7 @@ impl Pp<'_> {
             variadic,
         };
         let def = mac.def;
-        let d = msg
-            .at(self.tok_span(name))
-            .with_label(def, "macro defined here");
+        let d = msg.at(self.tok_span(name)).with_label(def, "macro defined here");
         self.report_diag(d);
         None
     }
@@ -273,11 +267,7 @@ impl Pp<'_> {
             toks[0].set(flag::WS, name.has(flag::WS));
         }
         self.macros.disabled[m as usize] = true;
-        self.ctx.push(Context {
-            toks,
-            pos: 0,
-            mac: Some(m),
-        });
+        self.ctx.push(Context { toks, pos: 0, mac: Some(m) });
     }
 
     /// The span a new expansion maps to: the outermost invocation, from the macro name to the
@@ -331,11 +321,7 @@ impl Pp<'_> {
         let e = self.expansion(m, call);
         let (text, kind) = if self.macros.mac(m).kind == MacroKind::Line {
             let line = self.files.get(call.file).line_col(call.lo).0 as i64;
-            let delta = self
-                .stack
-                .last()
-                .filter(|f| f.id == call.file)
-                .map_or(0, |f| f.line_delta);
+            let delta = self.stack.last().filter(|f| f.id == call.file).map_or(0, |f| f.line_delta);
             ((line + delta).max(0).to_string(), Kind::Number)
         } else {
             let name = match self.stack.last().filter(|f| f.id == call.file) {
@@ -363,11 +349,7 @@ impl Pp<'_> {
         let e = self.expansion(m, call);
         let body: Rc<[Item]> = self.macros.mac(m).body.clone();
         let origin = Origin::Exp(e);
-        let body_tok = |t: &Tok| Tok {
-            origin,
-            flags: t.flags & flag::WS,
-            ..*t
-        };
+        let body_tok = |t: &Tok| Tok { origin, flags: t.flags & flag::WS, ..*t };
         let placemarker = |ws: bool| Tok::made(sym::EMPTY, Kind::Placemarker, ws, origin);
         let mut out: Vec<Tok> = Vec::with_capacity(body.len());
         let mut expanded: Vec<Option<Vec<Tok>>> = vec![None; args.len()];
@@ -389,11 +371,7 @@ impl Pp<'_> {
                         out[at].set(flag::WS, ws);
                     }
                 }
-                Item::Param {
-                    idx,
-                    ws,
-                    raw: false,
-                } => {
+                Item::Param { idx, ws, raw: false } => {
                     let k = idx as usize;
                     if expanded[k].is_none() {
                         expanded[k] = Some(self.expand_arg(args[k].clone()));
@@ -450,11 +428,7 @@ impl Pp<'_> {
             r.set(flag::WS, left.has(flag::WS));
             return vec![r];
         }
-        let text = format!(
-            "{}{}",
-            self.interner.get(left.sym),
-            self.interner.get(right.sym)
-        );
+        let text = format!("{}{}", self.interner.get(left.sym), self.interner.get(right.sym));
         match lexer::first_token(&text) {
             Some((kind, len)) if len == text.len() => {
                 let sym = self.interner.intern(&text);
@@ -513,9 +487,7 @@ impl Pp<'_> {
             return toks;
         }
         if self.arg_depth >= MAX_ARG_DEPTH {
-            let at = toks
-                .first()
-                .map_or_else(|| self.here(), |t| self.tok_span(t));
+            let at = toks.first().map_or_else(|| self.here(), |t| self.tok_span(t));
             self.fatal_error(Msg::ArgsTooDeep(MAX_ARG_DEPTH), at);
             return toks;
         }

@@ -35,10 +35,7 @@ struct Val {
 
 impl Val {
     fn signed(v: i64) -> Val {
-        Val {
-            bits: v as u64,
-            unsigned: false,
-        }
+        Val { bits: v as u64, unsigned: false }
     }
 
     fn truth(b: bool) -> Val {
@@ -60,23 +57,14 @@ pub(crate) fn eval(
     end: FileSpan,
     warnings: &mut Vec<(Msg, FileSpan)>,
 ) -> Result<bool, (Msg, FileSpan)> {
-    let mut p = Parser {
-        toks,
-        pos: 0,
-        depth: 0,
-        end,
-        warnings,
-    };
+    let mut p = Parser { toks, pos: 0, depth: 0, end, warnings };
     let v = p.comma(true)?;
     if let Some(t) = p.toks.get(p.pos) {
         let text = t.text.to_string();
         let starts_value =
             matches!(t.kind, Kind::Ident | Kind::Number | Kind::Char) || &*t.text == "(";
-        let msg = if starts_value {
-            Msg::ExprMissingOperator(text)
-        } else {
-            Msg::ExprUnexpected(text)
-        };
+        let msg =
+            if starts_value { Msg::ExprMissingOperator(text) } else { Msg::ExprUnexpected(text) };
         return Err((msg, t.span));
     }
     Ok(v.is_true())
@@ -111,10 +99,7 @@ fn binary_prec(op: &str) -> Option<u8> {
 
 impl Parser<'_, '_> {
     fn peek_op(&self) -> Option<&str> {
-        self.toks
-            .get(self.pos)
-            .filter(|t| t.kind == Kind::Punct)
-            .map(|t| &*t.text)
+        self.toks.get(self.pos).filter(|t| t.kind == Kind::Punct).map(|t| &*t.text)
     }
 
     fn here(&self) -> FileSpan {
@@ -123,11 +108,7 @@ impl Parser<'_, '_> {
 
     fn deeper(&mut self) -> Result<(), (Msg, FileSpan)> {
         self.depth += 1;
-        if self.depth > MAX_DEPTH {
-            Err((Msg::ExprTooDeep, self.here()))
-        } else {
-            Ok(())
-        }
+        if self.depth > MAX_DEPTH { Err((Msg::ExprTooDeep, self.here())) } else { Ok(()) }
     }
 
     fn warn(&mut self, ev: bool, msg: Msg, span: FileSpan) {
@@ -162,10 +143,7 @@ impl Parser<'_, '_> {
         self.depth -= 1;
         let unsigned = a.unsigned || b.unsigned;
         let v = if t { a } else { b };
-        Ok(Val {
-            bits: v.bits,
-            unsigned,
-        })
+        Ok(Val { bits: v.bits, unsigned })
     }
 
     fn binary(&mut self, min: u8, ev: bool) -> R {
@@ -229,11 +207,7 @@ impl Parser<'_, '_> {
                     return Ok(arith(0));
                 }
                 if unsigned {
-                    arith(if op == "/" {
-                        l.bits / r.bits
-                    } else {
-                        l.bits % r.bits
-                    })
+                    arith(if op == "/" { l.bits / r.bits } else { l.bits % r.bits })
                 } else {
                     let (v, o) = if op == "/" {
                         l.i().overflowing_div(r.i())
@@ -247,11 +221,7 @@ impl Parser<'_, '_> {
                 }
             }
             "<<" | ">>" => {
-                let count = if r.unsigned {
-                    r.bits.min(64) as i64
-                } else {
-                    r.i()
-                };
+                let count = if r.unsigned { r.bits.min(64) as i64 } else { r.i() };
                 let left_shift = (op == "<<") == (count >= 0);
                 let n = count.unsigned_abs();
                 let bits = if left_shift {
@@ -263,17 +233,10 @@ impl Parser<'_, '_> {
                 } else {
                     (l.i() >> n) as u64
                 };
-                Val {
-                    bits,
-                    unsigned: l.unsigned,
-                }
+                Val { bits, unsigned: l.unsigned }
             }
             "<" | ">" | "<=" | ">=" => {
-                let ord = if unsigned {
-                    l.bits.cmp(&r.bits)
-                } else {
-                    l.i().cmp(&r.i())
-                };
+                let ord = if unsigned { l.bits.cmp(&r.bits) } else { l.i().cmp(&r.i()) };
                 Val::truth(match op {
                     "<" => ord.is_lt(),
                     ">" => ord.is_gt(),
@@ -292,10 +255,7 @@ impl Parser<'_, '_> {
 
     fn unary(&mut self, ev: bool) -> R {
         let Some(t) = self.toks.get(self.pos) else {
-            return Err((
-                Msg::ExprExpectedValue("the end of the line".into()),
-                self.end,
-            ));
+            return Err((Msg::ExprExpectedValue("the end of the line".into()), self.end));
         };
         let span = t.span;
         if t.kind == Kind::Punct {
@@ -312,15 +272,9 @@ impl Parser<'_, '_> {
                             if !v.unsigned && v.i() == i64::MIN {
                                 self.warn(ev, Msg::ExprOverflow, span);
                             }
-                            Val {
-                                bits: v.bits.wrapping_neg(),
-                                unsigned: v.unsigned,
-                            }
+                            Val { bits: v.bits.wrapping_neg(), unsigned: v.unsigned }
                         }
-                        "~" => Val {
-                            bits: !v.bits,
-                            unsigned: v.unsigned,
-                        },
+                        "~" => Val { bits: !v.bits, unsigned: v.unsigned },
                         _ => Val::truth(!v.is_true()),
                     });
                 }
@@ -374,11 +328,7 @@ fn number(text: &str) -> Result<Val, Msg> {
         .count();
     let (digits, suffix) = body.split_at(digits_len);
     let is_float = suffix.starts_with('.')
-        || if radix == 16 {
-            suffix.starts_with('p')
-        } else {
-            suffix.starts_with('e')
-        };
+        || if radix == 16 { suffix.starts_with('p') } else { suffix.starts_with('e') };
     if is_float {
         return Err(Msg::ExprFloat(text.to_string()));
     }
@@ -401,18 +351,12 @@ fn number(text: &str) -> Result<Val, Msg> {
             .and_then(|v| v.checked_add(d))
             .ok_or_else(|| Msg::ExprTooLarge(text.to_string()))?;
     }
-    Ok(Val {
-        bits: v,
-        unsigned: unsigned_suffix || v > i64::MAX as u64,
-    })
+    Ok(Val { bits: v, unsigned: unsigned_suffix || v > i64::MAX as u64 })
 }
 
 /// The value of a character constant, and whether it has several characters.
 fn char_value(text: &str) -> Result<(i64, bool), Msg> {
-    let inner = text
-        .strip_prefix('\'')
-        .and_then(|t| t.strip_suffix('\''))
-        .unwrap_or("");
+    let inner = text.strip_prefix('\'').and_then(|t| t.strip_suffix('\'')).unwrap_or("");
     let mut chars = inner.chars().peekable();
     let mut values: Vec<u32> = Vec::new();
     while let Some(c) = chars.next() {
@@ -498,14 +442,8 @@ mod tests {
     fn value(src: &str) -> i64 {
         // Compare against each candidate to read the value back through `==`.
         for v in -300..=300 {
-            if ev(&format!(
-                "({src}) == {}",
-                if v < 0 {
-                    format!("-{}", -v)
-                } else {
-                    v.to_string()
-                }
-            )) == Ok(true)
+            if ev(&format!("({src}) == {}", if v < 0 { format!("-{}", -v) } else { v.to_string() }))
+                == Ok(true)
             {
                 return v;
             }
@@ -578,10 +516,7 @@ mod tests {
         assert_eq!(ev("1 ? 2"), Err(Msg::ExprMissingColon));
         assert_eq!(ev("1 2"), Err(Msg::ExprMissingOperator("2".into())));
         assert_eq!(ev("1 = 2"), Err(Msg::ExprUnexpected("=".into())));
-        assert_eq!(
-            ev("1 +"),
-            Err(Msg::ExprExpectedValue("the end of the line".into()))
-        );
+        assert_eq!(ev("1 +"), Err(Msg::ExprExpectedValue("the end of the line".into())));
         assert_eq!(ev("\"s\""), Err(Msg::ExprString));
         assert_eq!(ev("''"), Err(Msg::ExprEmptyChar));
     }
@@ -589,11 +524,7 @@ mod tests {
     #[test]
     fn overflow_warns_and_wraps() {
         let mut w = Vec::new();
-        let r = eval(
-            &toks("0x7fffffffffffffff + 1 < 0"),
-            FileSpan::new(FileId(0), 0, 0),
-            &mut w,
-        );
+        let r = eval(&toks("0x7fffffffffffffff + 1 < 0"), FileSpan::new(FileId(0), 0, 0), &mut w);
         assert_eq!(r, Ok(true));
         assert_eq!(w.len(), 1);
         assert_eq!(w[0].0, Msg::ExprOverflow);

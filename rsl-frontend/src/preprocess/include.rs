@@ -66,13 +66,7 @@ impl Pp<'_> {
         let depth = self.stack.iter().filter(|f| f.emit).count();
         if depth > MAX_INCLUDE_DEPTH {
             let chain = self.include_chain(id);
-            self.fatal_error(
-                Msg::IncludeTooDeep {
-                    limit: MAX_INCLUDE_DEPTH,
-                    chain,
-                },
-                span,
-            );
+            self.fatal_error(Msg::IncludeTooDeep { limit: MAX_INCLUDE_DEPTH, chain }, span);
             return;
         }
         self.note_read(id);
@@ -107,10 +101,8 @@ impl Pp<'_> {
             _ => None,
         };
         if let Some(close) = close {
-            let end = s[open + 1..]
-                .iter()
-                .position(|&b| b == close || b == b'\n')
-                .map(|p| open + 1 + p);
+            let end =
+                s[open + 1..].iter().position(|&b| b == close || b == b'\n').map(|p| open + 1 + p);
             return match end {
                 Some(e) if s[e] == close => {
                     self.set_pos(e + 1);
@@ -172,10 +164,7 @@ impl Pp<'_> {
         } else {
             let dir = folder(&includer.path);
             let shown = folder(Path::new(&includer.name));
-            candidates.push((
-                normalize(&dir.join(spelled)),
-                normalize(&shown.join(spelled)),
-            ));
+            candidates.push((normalize(&dir.join(spelled)), normalize(&shown.join(spelled))));
             searched.push(dir);
             for dir in &self.opts.include_dirs {
                 let p = normalize(&dir.join(spelled));
@@ -204,13 +193,7 @@ impl Pp<'_> {
                     self.missing.insert(path);
                 }
                 Err(e) => {
-                    self.report(
-                        Msg::IncludeReadError {
-                            path,
-                            error: e.to_string(),
-                        },
-                        span,
-                    );
+                    self.report(Msg::IncludeReadError { path, error: e.to_string() }, span);
                     return None;
                 }
             }
@@ -218,13 +201,7 @@ impl Pp<'_> {
         if spelled.is_absolute() {
             searched.clear();
         }
-        self.report(
-            Msg::IncludeNotFound {
-                name: name.to_string(),
-                searched,
-            },
-            span,
-        );
+        self.report(Msg::IncludeNotFound { name: name.to_string(), searched }, span);
         None
     }
 
@@ -265,10 +242,7 @@ mod tests {
     fn normalize_folds_dots_lexically() {
         assert_eq!(normalize(Path::new("a/./b/../c.h")), PathBuf::from("a/c.h"));
         assert_eq!(normalize(Path::new("./x.h")), PathBuf::from("x.h"));
-        assert_eq!(
-            normalize(Path::new("../up/x.h")),
-            PathBuf::from("../up/x.h")
-        );
+        assert_eq!(normalize(Path::new("../up/x.h")), PathBuf::from("../up/x.h"));
         assert_eq!(normalize(Path::new("a/../../x.h")), PathBuf::from("../x.h"));
         assert_eq!(normalize(Path::new("/r/../x.h")), PathBuf::from("/x.h"));
         assert_eq!(folder(Path::new("main.sl")), PathBuf::new());

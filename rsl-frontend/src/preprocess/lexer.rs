@@ -108,10 +108,7 @@ fn block_comment_end(s: &[u8], i: usize) -> Option<usize> {
 }
 
 fn line_end(s: &[u8], i: usize) -> usize {
-    s[i..]
-        .iter()
-        .position(|&b| b == b'\n')
-        .map_or(s.len(), |p| i + p)
+    s[i..].iter().position(|&b| b == b'\n').map_or(s.len(), |p| i + p)
 }
 
 /// What [`Cursor::skip_ws`] skipped.
@@ -131,10 +128,7 @@ pub(crate) struct Cursor<'a> {
 
 impl<'a> Cursor<'a> {
     pub fn new(text: &'a str, pos: usize) -> Cursor<'a> {
-        Cursor {
-            s: text.as_bytes(),
-            pos: pos.min(text.len()),
-        }
+        Cursor { s: text.as_bytes(), pos: pos.min(text.len()) }
     }
 
     pub fn peek(&self) -> Option<u8> {
@@ -153,10 +147,7 @@ impl<'a> Cursor<'a> {
 
     /// Skips blanks and comments, stopping at a `\n` that is not inside a block comment.
     pub fn skip_ws(&mut self) -> Ws {
-        let mut ws = Ws {
-            plain: true,
-            unterminated: None,
-        };
+        let mut ws = Ws { plain: true, unterminated: None };
         while let Some(b) = self.peek() {
             if is_blank(b) {
                 self.pos += 1;
@@ -271,11 +262,7 @@ pub(crate) fn scan_text_line(
 ) -> LineScan {
     let s = text.as_bytes();
     let mut i = pos;
-    let mut scan = LineScan {
-        end: s.len(),
-        has_macro: false,
-        unterminated: None,
-    };
+    let mut scan = LineScan { end: s.len(), has_macro: false, unterminated: None };
     while i < s.len() {
         let b = s[i];
         match b {

@@ -53,14 +53,7 @@ pub(crate) struct Macro {
 
 impl Macro {
     pub fn builtin(name: Sym, kind: MacroKind, def: FileSpan) -> Macro {
-        Macro {
-            name,
-            kind,
-            params: Vec::new(),
-            variadic: false,
-            body: Rc::from(Vec::new()),
-            def,
-        }
+        Macro { name, kind, params: Vec::new(), variadic: false, body: Rc::from(Vec::new()), def }
     }
 
     pub fn is_builtin(&self) -> bool {
@@ -77,18 +70,15 @@ impl Macro {
         {
             return false;
         }
-        self.body
-            .iter()
-            .zip(other.body.iter())
-            .all(|(a, b)| match (a, b) {
-                (Item::Tok(x), Item::Tok(y)) => {
-                    x.sym == y.sym && x.kind == y.kind && x.has(flag::WS) == y.has(flag::WS)
-                }
-                (Item::Param { idx: i, ws: w, .. }, Item::Param { idx: j, ws: v, .. })
-                | (Item::Str { idx: i, ws: w }, Item::Str { idx: j, ws: v }) => i == j && w == v,
-                (Item::Paste { ws: w }, Item::Paste { ws: v }) => w == v,
-                _ => false,
-            })
+        self.body.iter().zip(other.body.iter()).all(|(a, b)| match (a, b) {
+            (Item::Tok(x), Item::Tok(y)) => {
+                x.sym == y.sym && x.kind == y.kind && x.has(flag::WS) == y.has(flag::WS)
+            }
+            (Item::Param { idx: i, ws: w, .. }, Item::Param { idx: j, ws: v, .. })
+            | (Item::Str { idx: i, ws: w }, Item::Str { idx: j, ws: v }) => i == j && w == v,
+            (Item::Paste { ws: w }, Item::Paste { ws: v }) => w == v,
+            _ => false,
+        })
     }
 }
 
@@ -178,9 +168,7 @@ pub(crate) fn parse_define(
     let mut rest = &toks[1..];
     let mut params = Vec::new();
     let mut variadic = false;
-    let function_like = rest
-        .first()
-        .is_some_and(|t| t.sym == sym::LPAREN && !t.has(flag::WS));
+    let function_like = rest.first().is_some_and(|t| t.sym == sym::LPAREN && !t.has(flag::WS));
     if function_like {
         let lparen = rest[0];
         rest = &rest[1..];
@@ -238,11 +226,7 @@ pub(crate) fn parse_define(
     let body = parse_body(rest, &params, variadic, function_like, span)?;
     Ok(Macro {
         name: name.sym,
-        kind: if function_like {
-            MacroKind::Function
-        } else {
-            MacroKind::Object
-        },
+        kind: if function_like { MacroKind::Function } else { MacroKind::Object },
         params,
         variadic,
         body: Rc::from(body),
@@ -257,10 +241,7 @@ pub(crate) fn check_macro_name(
     span: &dyn Fn(&Tok) -> FileSpan,
 ) -> Result<(), DefineError> {
     if name.kind != Kind::Ident {
-        return Err((
-            Msg::MacroNameNotIdent(interner.get(name.sym).into()),
-            span(name),
-        ));
+        return Err((Msg::MacroNameNotIdent(interner.get(name.sym).into()), span(name)));
     }
     if name.sym == sym::DEFINED {
         return Err((Msg::DefinedAsMacroName, span(name)));
@@ -305,11 +286,7 @@ fn parse_body(
                 None => return Err((Msg::HashNotParam, span(&t))),
             }
         } else if let Some(idx) = param_index(&t) {
-            body.push(Item::Param {
-                idx,
-                ws,
-                raw: after_paste,
-            });
+            body.push(Item::Param { idx, ws, raw: after_paste });
         } else {
             let mut t = t;
             t.set(flag::WS, ws);

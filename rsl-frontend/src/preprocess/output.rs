@@ -141,21 +141,11 @@ impl Output {
         let out = self.out();
         if let Some(last) = self.marks.last_mut() {
             if last.out == out {
-                *last = LineMark {
-                    out,
-                    file,
-                    line,
-                    name,
-                };
+                *last = LineMark { out, file, line, name };
                 return;
             }
         }
-        self.marks.push(LineMark {
-            out,
-            file,
-            line,
-            name,
-        });
+        self.marks.push(LineMark { out, file, line, name });
     }
 
     /// Notes the token just written (for [`would_paste`]).

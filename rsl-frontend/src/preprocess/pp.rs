@@ -377,10 +377,7 @@ impl<'a> Pp<'a> {
             sym,
             kind,
             flags,
-            origin: Origin::File {
-                file,
-                off: start as u32,
-            },
+            origin: Origin::File { file, off: start as u32 },
             ws_start: ws_start as u32,
         })
     }
@@ -548,8 +545,7 @@ impl<'a> Pp<'a> {
         }
         if let Origin::File { file, off } = t.origin {
             if let Some(ft) = self.texts.get(file.0 as usize).cloned().flatten() {
-                self.out
-                    .ws_region(&ft, file, t.ws_start as usize, off as usize);
+                self.out.ws_region(&ft, file, t.ws_start as usize, off as usize);
             }
         }
     }

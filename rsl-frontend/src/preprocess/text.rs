@@ -61,21 +61,13 @@ impl FileText {
             return clean;
         }
         let i = self.splices.partition_point(|&(c, _)| c <= clean);
-        if i == 0 {
-            clean
-        } else {
-            clean + self.splices[i - 1].1
-        }
+        if i == 0 { clean } else { clean + self.splices[i - 1].1 }
     }
 
     /// The original offset where a range that ends at clean offset `clean` ends (before a splice
     /// that sits exactly there).
     pub fn raw_end(&self, clean: u32) -> u32 {
-        if clean == 0 {
-            0
-        } else {
-            self.raw(clean - 1) + 1
-        }
+        if clean == 0 { 0 } else { self.raw(clean - 1) + 1 }
     }
 
     /// Calls `f(clean_lo, raw_lo, len)` for each piece of `lo..hi` that is contiguous in the

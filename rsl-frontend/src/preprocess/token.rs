@@ -24,19 +24,8 @@ pub(crate) mod sym {
     pub const ONE: Sym = 8;
     pub const ZERO: Sym = 9;
     pub const EMPTY: Sym = 10;
-    pub(super) const PRESET: [&str; 11] = [
-        "(",
-        ")",
-        ",",
-        "#",
-        "##",
-        "...",
-        "defined",
-        "__VA_ARGS__",
-        "1",
-        "0",
-        "",
-    ];
+    pub(super) const PRESET: [&str; 11] =
+        ["(", ")", ",", "#", "##", "...", "defined", "__VA_ARGS__", "1", "0", ""];
 }
 
 /// Token flags.
@@ -88,13 +77,7 @@ impl Tok {
 
     /// A token made by the expander (not read from a file).
     pub fn made(sym: Sym, kind: Kind, ws: bool, origin: Origin) -> Tok {
-        Tok {
-            sym,
-            kind,
-            flags: if ws { flag::WS } else { 0 },
-            origin,
-            ws_start: 0,
-        }
+        Tok { sym, kind, flags: if ws { flag::WS } else { 0 }, origin, ws_start: 0 }
     }
 }
 
@@ -106,10 +89,7 @@ pub(crate) struct Interner {
 
 impl Interner {
     pub fn new() -> Interner {
-        let mut i = Interner {
-            map: FxHashMap::default(),
-            strs: Vec::new(),
-        };
+        let mut i = Interner { map: FxHashMap::default(), strs: Vec::new() };
         for s in sym::PRESET {
             i.intern(s);
         }

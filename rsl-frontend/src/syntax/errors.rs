@@ -27,7 +27,10 @@ impl LexErrorKind {
             LexErrorKind::UnterminatedChar => "unterminated character constant".into(),
             LexErrorKind::UnterminatedComment => "unterminated comment".into(),
             LexErrorKind::StrayHash => "stray `#`: a preprocessor line must start with `#`".into(),
-            LexErrorKind::UnexpectedChar => format!("unexpected character {}", show_char(text)),
+            LexErrorKind::UnexpectedChar => match text.chars().filter(|c| *c != ' ').count() {
+                0 | 1 => format!("unexpected character {}", show_char(text)),
+                n => format!("{n} unexpected characters, starting with {}", show_char(text)),
+            },
             LexErrorKind::BadNumberSuffix => format!("invalid number `{}`", shorten(text)),
             LexErrorKind::EmptyChar => "empty character constant".into(),
         }

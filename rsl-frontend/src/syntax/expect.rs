@@ -154,7 +154,7 @@ pub(crate) fn report(cx: &mut Ctx, lexed: &Lexed, first: usize, err: Error<Rule>
             .with_label_message("expected a member variable or method here")
     } else if ITEM_START.iter().any(|r| positives.contains(r)) {
         diag(cx, errors::EXPECTED_ITEM, found_span)
-    } else if has(Rule::ident) {
+    } else if has(Rule::ident) || has(Rule::shader_name) {
         match prev {
             _ if found.is_some_and(|f| f.kind == TokKind::Word) => {
                 diag(cx, errors::keyword_as_name(found.map_or("", |f| f.text(text))), found_span)

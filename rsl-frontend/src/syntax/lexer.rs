@@ -197,9 +197,18 @@ pub(crate) fn lex(src: &str) -> Lexed {
             i += 1;
             continue;
         }
-        // Anything else: one (possibly multi-byte) character that RSL has no use for.
+        // Anything else: one (possibly multi-byte) character that RSL has no use for. A run
+        // of them on one line (binary data, pasted text) is one error, not one per character.
         let len = src[i..].chars().next().map_or(1, char::len_utf8);
-        err(&mut out, LexErrorKind::UnexpectedChar, i, i + len);
+        match out.errors.last_mut() {
+            Some(last)
+                if last.kind == LexErrorKind::UnexpectedChar
+                    && b[last.hi as usize..i].iter().all(|&c| c == b' ' || c == b'\t') =>
+            {
+                last.hi = (i + len) as u32;
+            }
+            _ => err(&mut out, LexErrorKind::UnexpectedChar, i, i + len),
+        }
         i += len;
     }
     out
@@ -363,14 +372,10 @@ mod tests {
     fn reports_bad_suffixes_and_characters() {
         let l = lex("1abc @ é");
         let kinds: Vec<_> = l.errors.iter().map(|e| e.kind).collect();
-        assert_eq!(
-            kinds,
-            [
-                LexErrorKind::BadNumberSuffix,
-                LexErrorKind::UnexpectedChar,
-                LexErrorKind::UnexpectedChar
-            ]
-        );
-        assert_eq!((l.errors[2].lo, l.errors[2].hi), (7, 9));
+        assert_eq!(kinds, [LexErrorKind::BadNumberSuffix, LexErrorKind::UnexpectedChar]);
+        // `@ é` is one run of stray characters: one error from the `@` to the end of `é`.
+        assert_eq!((l.errors[1].lo, l.errors[1].hi), (5, 9));
+        // Stray characters separated by other tokens stay separate errors.
+        assert_eq!(lex("@ x @").errors.len(), 2);
     }
 }

@@ -97,7 +97,7 @@ fn shader_def(cx: &mut Ctx, p: Pair<'_, Rule>) -> Res<ShaderDef> {
     for q in p.into_inner() {
         match q.as_rule() {
             Rule::shader_kind => kind = shader_kind(q.as_str()),
-            Rule::ident => name = Some(ident(cx, &q)),
+            Rule::shader_name | Rule::ident => name = Some(ident(cx, &q)),
             Rule::param_list => params = param_list(cx, q, ParamContext::Shader)?,
             Rule::block => body = Some(block(cx, q)?),
             _ => {}

@@ -1,4 +1,4 @@
-// expect: error 3:1 #endif without #if
+// expect: error 3:2 #endif without #if
 // endif_without_if: an #endif with no open conditional.
 #endif
 surface endif_without_if()

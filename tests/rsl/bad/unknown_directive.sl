@@ -1,4 +1,4 @@
-// expect: error 3:1 unknown preprocessor directive #frobnicate
+// expect: error 3:2 unknown preprocessor directive #frobnicate
 // unknown_directive: a directive name the preprocessor does not know, outside any skipped block.
 #frobnicate on
 
