@@ -1,0 +1,89 @@
+//! The `rslc` command line: exit status 0 when clean, 1 when a file has errors, 2 for bad
+//! usage; diagnostics on stderr with file:line:column.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn rslc(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_rslc"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("rslc runs")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+/// A scratch file with `text`, unique to this test process and name.
+fn scratch(name: &str, text: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("rslc-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+#[test]
+fn check_of_the_shader_library_is_clean() {
+    let o = rslc(&["check", "shaders/plastic.sl", "shaders/matte.sl"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(stderr(&o).contains("checked 2 files: 0 errors, 0 warnings"), "{}", stderr(&o));
+}
+
+#[test]
+fn check_reports_errors_with_file_line_column_and_exits_1() {
+    let o = rslc(&["check", "tests/rsl/bad/missing_semi_decl.sl", "shaders/plastic.sl"]);
+    assert_eq!(o.status.code(), Some(1));
+    let err = stderr(&o);
+    assert!(err.contains("error: expected ';' after this declaration"), "{err}");
+    assert!(err.contains("--> tests/rsl/bad/missing_semi_decl.sl:5:16"), "{err}");
+    assert!(err.contains("checked 2 files: 1 error, 0 warnings"), "{err}");
+}
+
+#[test]
+fn a_missing_file_is_an_error_and_bad_usage_exits_2() {
+    let o = rslc(&["check", "no/such/file.sl"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("cannot read `no/such/file.sl`"), "{}", stderr(&o));
+    assert_eq!(rslc(&["check"]).status.code(), Some(2));
+    assert_eq!(rslc(&["no-such-command"]).status.code(), Some(2));
+    assert_eq!(rslc(&["check", "--no-such-flag", "x.sl"]).status.code(), Some(2));
+}
+
+#[test]
+fn defines_and_include_folders_reach_the_preprocessor() {
+    let path = scratch("defs.sl", "#ifndef AMOUNT\n#error AMOUNT is not set\n#endif\nsurface s() { Ci = AMOUNT; }\n");
+    let p = path.to_str().unwrap();
+    let o = rslc(&["check", p]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("AMOUNT is not set"), "{}", stderr(&o));
+    assert_eq!(rslc(&["check", "-D", "AMOUNT=0.5", p]).status.code(), Some(0));
+    // -U removes a definition given before it.
+    assert_eq!(rslc(&["check", "-D", "AMOUNT", "-U", "AMOUNT", p]).status.code(), Some(1));
+}
+
+#[test]
+fn parse_prints_the_tree() {
+    let path = scratch("tiny.sl", "surface tiny(float k = 2;) { Ci = k * Cs; }\n");
+    let o = rslc(&["parse", path.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let out = stdout(&o);
+    assert!(out.starts_with("unit\n  shader surface tiny\n    param float k\n"), "{out}");
+    assert!(out.contains("number 2.0"), "{out}");
+}
+
+#[test]
+fn preprocess_expands_macros_and_marks_lines() {
+    let path = scratch("pp.sl", "#define SCALE(x) ((x) * 2)\nsurface s() { Ci = SCALE(u); }\n");
+    let o = rslc(&["preprocess", path.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let out = stdout(&o);
+    assert!(out.starts_with(&format!("#line 1 \"{}\"\n", path.display())), "{out}");
+    assert!(out.contains("surface s() { Ci = ((u) * 2); }"), "{out}");
+}
