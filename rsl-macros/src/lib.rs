@@ -1,2 +1,190 @@
-//! `include_rsl!`. Not written yet: the build-integration issue fills this crate, as a thin
-//! layer over rsl-codegen. It exports no macro until then.
+//! `include_rsl!`: compiles one RSL shader at build time and expands to the items of its
+//! module, like tonic's `include_proto!` inside a user's `mod`:
+//!
+//! ```ignore
+//! mod plastic {
+//!     rsl_macros::include_rsl!("shaders/plastic.sl");
+//! }
+//! ```
+//!
+//! Options follow the path, each as `key = "value"` and repeatable:
+//! `include = "DIR"` (an `#include` folder), `define = "NAME"` / `define = "NAME=VALUE"`,
+//! `runtime = "::path::to::rsl_runtime"` (the runtime crate as the generated code names it;
+//! default `::rsl_runtime`, and `rsl::include_rsl!` passes `::rsl::runtime`).
+//!
+//! Paths are relative to `CARGO_MANIFEST_DIR`; `$NAME` or `${NAME}` in a path is replaced by
+//! the environment variable `NAME` when the macro runs. Every file the shader reads (headers
+//! too) becomes an `include_bytes!`, so cargo rebuilds when any of them changes. A shader error
+//! becomes a `compile_error!` holding the whole rendered diagnostic; the macro never panics.
+
+use std::path::{Path, PathBuf};
+
+use proc_macro::TokenStream;
+use proc_macro2::{Span, TokenStream as TokenStream2};
+use quote::quote;
+use syn::parse::{Parse, ParseStream};
+use syn::{Ident, LitStr, Token};
+
+use rsl_codegen::pipeline::{CompileOptions, compile_file};
+
+/// Compiles an RSL shader file and expands to the items of its Rust module.
+#[proc_macro]
+pub fn include_rsl(input: TokenStream) -> TokenStream {
+    match syn::parse::<Args>(input) {
+        Ok(args) => expand(args).into(),
+        Err(e) => e.to_compile_error().into(),
+    }
+}
+
+struct Args {
+    path: LitStr,
+    includes: Vec<LitStr>,
+    defines: Vec<LitStr>,
+    runtime: Option<LitStr>,
+}
+
+impl Parse for Args {
+    fn parse(input: ParseStream) -> syn::Result<Args> {
+        let path: LitStr = input.parse()?;
+        let mut args = Args { path, includes: Vec::new(), defines: Vec::new(), runtime: None };
+        while !input.is_empty() {
+            input.parse::<Token![,]>()?;
+            if input.is_empty() {
+                break;
+            }
+            let key: Ident = input.parse()?;
+            input.parse::<Token![=]>()?;
+            let value: LitStr = input.parse()?;
+            match key.to_string().as_str() {
+                "include" => args.includes.push(value),
+                "define" => args.defines.push(value),
+                "runtime" => args.runtime = Some(value),
+                other => {
+                    return Err(syn::Error::new(
+                        key.span(),
+                        format!(
+                            "unknown option `{other}` for include_rsl!: expected `include`, `define` or `runtime`"
+                        ),
+                    ));
+                }
+            }
+        }
+        Ok(args)
+    }
+}
+
+/// `$NAME` / `${NAME}` replaced from the environment; `Err` names a variable that is not set.
+fn interpolate(text: &str) -> Result<String, String> {
+    let mut out = String::new();
+    let mut rest = text;
+    while let Some(i) = rest.find('$') {
+        out.push_str(&rest[..i]);
+        let after = &rest[i + 1..];
+        let (name, tail) = if let Some(inner) = after.strip_prefix('{') {
+            match inner.find('}') {
+                Some(end) => (&inner[..end], &inner[end + 1..]),
+                None => return Err(format!("`${{` without `}}` in `{text}`")),
+            }
+        } else {
+            let end = after.find(|c: char| !(c.is_ascii_alphanumeric() || c == '_')).unwrap_or(after.len());
+            (&after[..end], &after[end..])
+        };
+        if name.is_empty() {
+            return Err(format!("`$` without a variable name in `{text}`"));
+        }
+        match std::env::var(name) {
+            Ok(v) => out.push_str(&v),
+            Err(_) => return Err(format!("environment variable `{name}` (used in `{text}`) is not set")),
+        }
+        rest = tail;
+    }
+    out.push_str(rest);
+    Ok(out)
+}
+
+fn manifest_dir() -> PathBuf {
+    std::env::var_os("CARGO_MANIFEST_DIR").map(PathBuf::from).unwrap_or_else(|| PathBuf::from("."))
+}
+
+fn resolve(lit: &LitStr) -> Result<PathBuf, syn::Error> {
+    let text = interpolate(&lit.value()).map_err(|m| syn::Error::new(lit.span(), m))?;
+    let p = Path::new(&text);
+    Ok(if p.is_absolute() { p.to_path_buf() } else { manifest_dir().join(p) })
+}
+
+fn expand(args: Args) -> TokenStream2 {
+    match try_expand(&args) {
+        Ok(ts) => ts,
+        Err(e) => e.to_compile_error(),
+    }
+}
+
+fn try_expand(args: &Args) -> Result<TokenStream2, syn::Error> {
+    let path = resolve(&args.path)?;
+    let mut opts = CompileOptions::default();
+    for inc in &args.includes {
+        opts.include_dirs.push(resolve(inc)?);
+    }
+    for def in &args.defines {
+        let d = def.value();
+        opts.defines.push(match d.split_once('=') {
+            Some((n, v)) => (n.to_string(), Some(v.to_string())),
+            None => (d, None),
+        });
+    }
+    if let Some(rt) = &args.runtime {
+        opts.emit.runtime_path = rt.value();
+    }
+    if !path.is_file() {
+        return Err(syn::Error::new(
+            args.path.span(),
+            format!("cannot find RSL file `{}`", shown(&path)),
+        ));
+    }
+    let (result, read) = match compile_file(&path, &opts) {
+        Ok(c) => {
+            let read = c.files_read.clone();
+            (Ok(c), read)
+        }
+        Err(e) => {
+            let read = e.files_read.clone();
+            (Err(e), read)
+        }
+    };
+    // Cargo rebuilds when a file behind an include_bytes! changes: one per file read.
+    let tracked = read.iter().filter(|p| p.is_file()).map(|p| {
+        let abs = p.canonicalize().unwrap_or_else(|_| p.clone());
+        let lit = LitStr::new(&abs.display().to_string(), Span::call_site());
+        quote! { const _: &[u8] = include_bytes!(#lit); }
+    });
+    let tracked: Vec<TokenStream2> = tracked.collect();
+    match result {
+        Ok(compiled) => {
+            let mut items = TokenStream2::new();
+            for s in &compiled.shaders {
+                let ts: TokenStream2 = s.rust.parse().map_err(|e| {
+                    syn::Error::new(
+                        args.path.span(),
+                        format!("internal error: generated code for `{}` does not parse: {e}", s.name),
+                    )
+                })?;
+                items.extend(ts);
+            }
+            Ok(quote! { #(#tracked)* #items })
+        }
+        Err(e) => {
+            let message = LitStr::new(&relative(&e.rendered), args.path.span());
+            Ok(quote! { #(#tracked)* compile_error!(#message); })
+        }
+    }
+}
+
+/// Paths inside the crate are shown relative to it.
+fn relative(text: &str) -> String {
+    let root = format!("{}/", manifest_dir().display());
+    text.replace(&root, "")
+}
+
+fn shown(path: &Path) -> String {
+    relative(&path.display().to_string())
+}
