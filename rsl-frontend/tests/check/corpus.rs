@@ -41,12 +41,6 @@ fn rendered(path: &Path) -> Vec<String> {
 /// Files of the valid corpus that do not check, and why. They must fail with exactly these
 /// errors (so that this list is updated when the reason goes away).
 const KNOWN_ERRORS: &[(&str, &[&str])] = &[
-    // The parser takes `constant` (an RSL 2.0 storage class) for a keyword, but it is also
-    // the name of a standard shader.
-    (
-        "shaders/constant.sl",
-        &["shaders/constant.sl:6:9: error: `constant` is a keyword and cannot be used as a name"],
-    ),
     // Texture maps are not supported yet (the builtin table says so).
     (
         "shaders/bumpy.sl",
