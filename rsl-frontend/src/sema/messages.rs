@@ -13,7 +13,7 @@ use crate::syntax::ast::ShaderKind;
 
 // ---------------------------------------------------------------------- wording helpers
 
-/// A type with its article: "a float", "an untyped triple", "a float[3] array".
+/// A type with its article: "a float", "an untyped triple", "an array (`float[3]`)".
 pub fn a_type(t: Type) -> String {
     match t {
         Type::Array(..) => format!("an array ({t})"),

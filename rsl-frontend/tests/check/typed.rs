@@ -357,3 +357,14 @@ fn assignment_to_something_that_is_not_a_place() {
         ["t.sl:3:5: error: this cannot be assigned to: only a variable or an array element can"]
     );
 }
+
+#[test]
+fn a_cast_to_void() {
+    let got = edited(&surface("    Ci = float 1;\n"), |u| {
+        let ast::StmtKind::Expr(e) = &mut first_body(u)[0].kind else { panic!() };
+        let ast::ExprKind::Assign { value, .. } = &mut e.kind else { panic!() };
+        let ast::ExprKind::Cast { ty, .. } = &mut value.kind else { panic!() };
+        *ty = ast::TypeName::Void;
+    });
+    assert_eq!(got, ["t.sl:3:10: error: a value cannot be cast to void"]);
+}

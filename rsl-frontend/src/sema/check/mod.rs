@@ -8,18 +8,40 @@
 //! checks classes there.
 //!
 //! The parts, by concern:
-//! - [`scope`]: the names visible at a point; [`context`]: what the code being checked is
+//! - `scope`: the names visible at a point; `context`: what the code being checked is
 //!   (shader body, function, method; shader type; enclosing loops and light loops);
-//! - [`shader`]: the predefined globals and the per-shader-type rules, including the
+//! - `shader`: the predefined globals and the per-shader-type rules, including the
 //!   requirements a function's body puts on the places it is called from;
-//! - [`decl`], [`expr`], [`coerce`], [`place`], [`call`]: declarations, expressions,
+//! - `decl`, `expr`, `coerce`, `place`, `call`: declarations, expressions,
 //!   conversions, assignable places and calls;
-//! - [`stmt`], [`constructs`]: statements, and the light loops and gather;
-//! - [`func`], [`unit`]: functions and methods, shaders and classes;
-//! - [`flow`]: the warnings of a forward walk (unreachable code, unused variables, reads
-//!   before assignment); [`describe`]: short source text of expressions for messages.
+//! - `stmt`, `constructs`: statements, and the light loops and gather;
+//! - `func`, `unit`: functions and methods, shaders and classes;
+//! - `flow`: the warnings of a forward walk (unreachable code, unused variables, reads
+//!   before assignment); `describe`: short source text of expressions for messages.
 //!
 //! Every message text lives in [`crate::sema::messages`].
+//!
+//! # What the typed AST looks like (for lowering)
+//! - A nested block `{ ... }` has no statement of its own: its statements are spliced into
+//!   the enclosing block (each declaration has its own variable, so scoping is kept).
+//! - Predefined globals are variables too: one per (shader type, name) for code whose shader
+//!   type is known, and one per name for code outside any (top-level functions, class
+//!   helpers). [`Unit::globals`](crate::sema::typed_ast::Unit) lists those a unit uses,
+//!   directly or through the functions it calls; identify them by name. An `extern` naming a
+//!   global resolves to the global's variable (no entry in `Function::externs`).
+//! - The result of `handle->member` and `handle->method(...)` is not known before run time:
+//!   it has the type the context wants (float without one; void for a method call used as a
+//!   statement), and the run time converts to it.
+//! - Arguments of `output` parameters are places (a variable or an array element) of the
+//!   parameter's type, or of another point-like type for a point-like parameter; they are
+//!   never wrapped in a conversion.
+//! - A fixed-length array initialized with one value gets an `ArrayInit` with that value for
+//!   every element; a shorter `{...}` list is padded with zeros ("" for strings, null for
+//!   shader handles).
+//! - The value of a compound assignment (`p += v`) is converted to the target's type.
+//! - In illuminance and gather, a message name with a `:` that does not start with `send:`
+//!   is an output: its value is a place the construct writes.
+//! - A non-void function that can reach its end without `return` (a warning) returns 0.
 
 mod call;
 mod coerce;
