@@ -1,4 +1,4 @@
-//! `rslc check FILE...`
+//! `rslc check FILE...`: preprocess, parse and check every file.
 
 use std::path::PathBuf;
 
@@ -12,6 +12,9 @@ use super::common::{PreprocessorFlags, print_diagnostics, print_plain_error};
 pub(crate) struct Args {
     #[command(flatten)]
     pp: PreprocessorFlags,
+    /// `-W error`: treat warnings as errors (exit 1 when any file has a warning).
+    #[arg(short = 'W', value_name = "error", value_parser = ["error"])]
+    warnings_as: Option<String>,
     /// The shader files to check.
     #[arg(required = true, value_name = "FILE")]
     files: Vec<PathBuf>,
@@ -21,12 +24,14 @@ pub(crate) fn run(args: Args) -> u8 {
     let opts = args.pp.options();
     let (mut failed, mut errors, mut warnings) = (0usize, 0usize, 0usize);
     for path in &args.files {
-        match driver::parse_file(path, &opts, &mut FsLoader) {
-            Ok(parsed) => {
+        match driver::check_file(path, &opts, &mut FsLoader) {
+            Ok(checked) => {
+                let parsed = &checked.parsed;
                 print_diagnostics(&parsed.files, &parsed.diags);
                 errors += parsed.diags.error_count();
                 warnings += parsed.diags.warning_count();
-                if parsed.has_errors() {
+                let deny = args.warnings_as.is_some() && parsed.diags.warning_count() > 0;
+                if parsed.has_errors() || deny {
                     failed += 1;
                 }
             }

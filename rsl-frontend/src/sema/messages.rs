@@ -803,3 +803,8 @@ mod tests {
         );
     }
 }
+
+/// A builtin that is valid RSL but not translated to Rust yet (checking goes on).
+pub(crate) fn not_yet_translatable(unsupported: &str) -> String {
+    format!("{unsupported}; the shader checks, but cannot be compiled to Rust until it is")
+}

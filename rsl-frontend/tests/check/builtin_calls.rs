@@ -1,6 +1,7 @@
 //! Every signature of the builtin table, called once with arguments of exactly its parameter
 //! types in a shader type that allows it: a supported entry type-checks and resolves to that
-//! very entry; an unsupported one fails at the call with the table's message.
+//! very entry; one the back end cannot translate yet checks with a warning at the call, and a
+//! renderer-specific or obsolete one fails at the call with the table's message.
 
 use rsl_frontend::builtins::{Builtin, CallContext, SigType, builtins};
 use rsl_frontend::sema::typed_ast::{Expr, ExprKind, StmtKind};
@@ -98,7 +99,22 @@ fn every_builtin_signature_can_be_called() {
         let (src, line, col) = call_source(b);
         let got: Vec<String> =
             lines(&src).into_iter().filter(|l| l.contains(": error: ")).collect();
+        let not_yet = matches!(b.props.support, rsl_frontend::builtins::Support::NotYet(_));
         match b.unsupported_message() {
+            // Not translated yet, but valid RSL: checks with a warning at the call.
+            Some(m) if not_yet => {
+                let warned: Vec<String> =
+                    lines(&src).into_iter().filter(|l| l.contains(": warning: ")).collect();
+                let want = format!(
+                    "t.sl:{line}:{col}: warning: {m}; the shader checks, but cannot be compiled to Rust until it is"
+                );
+                if !got.is_empty() || !warned.contains(&want) {
+                    failures.push(format!(
+                        "{}:\n  want {want:?}\n  got  {got:?} {warned:?}\n{src}",
+                        b.sig
+                    ));
+                }
+            }
             Some(m) => {
                 let want = vec![format!("t.sl:{line}:{col}: error: {m}")];
                 if got != want {

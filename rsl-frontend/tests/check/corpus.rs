@@ -38,57 +38,57 @@ fn rendered(path: &Path) -> Vec<String> {
         .collect()
 }
 
-/// Files of the valid corpus that do not check, and why. They must fail with exactly these
-/// errors (so that this list is updated when the reason goes away).
-const KNOWN_ERRORS: &[(&str, &[&str])] = &[
+/// Files of the valid corpus that check, but use builtins the back end does not translate yet:
+/// exactly these warnings (so that this list is updated when the reason goes away).
+const NOT_YET: &[(&str, &[&str])] = &[
     // Texture maps are not supported yet (the builtin table says so).
     (
         "shaders/bumpy.sl",
         &[
-            "shaders/bumpy.sl:13:32: error: `texture` is not supported yet: texture maps come in a later version",
+            "shaders/bumpy.sl:13:32: warning: `texture` is not supported yet: texture maps come in a later version; the shader checks, but cannot be compiled to Rust until it is",
         ],
     ),
     (
         "shaders/paintedplastic.sl",
         &[
-            "shaders/paintedplastic.sl:19:21: error: `texture` is not supported yet: texture maps come in a later version",
+            "shaders/paintedplastic.sl:19:21: warning: `texture` is not supported yet: texture maps come in a later version; the shader checks, but cannot be compiled to Rust until it is",
         ],
     ),
     (
         "shaders/shinymetal.sl",
         &[
-            "shaders/shinymetal.sl:21:32: error: `environment` is not supported yet: texture maps come in a later version",
+            "shaders/shinymetal.sl:21:32: warning: `environment` is not supported yet: texture maps come in a later version; the shader checks, but cannot be compiled to Rust until it is",
         ],
     ),
     (
         "tests/rsl/seed/seed_tiled_texture.sl",
         &[
-            "tests/rsl/seed/seed_tiled_texture.sl:30:12: error: `texture` is not supported yet: texture maps come in a later version",
+            "tests/rsl/seed/seed_tiled_texture.sl:30:12: warning: `texture` is not supported yet: texture maps come in a later version; the shader checks, but cannot be compiled to Rust until it is",
         ],
     ),
     (
         "tests/rsl/constructs/casts.sl",
         &[
-            "tests/rsl/constructs/casts.sl:26:22: error: `texture` is not supported yet: texture maps come in a later version",
+            "tests/rsl/constructs/casts.sl:26:22: warning: `texture` is not supported yet: texture maps come in a later version; the shader checks, but cannot be compiled to Rust until it is",
         ],
     ),
     (
         "tests/rsl/constructs/message_passing.sl",
         &[
-            "tests/rsl/constructs/message_passing.sl:25:23: error: `textureinfo` is not supported yet: texture maps come in a later version",
+            "tests/rsl/constructs/message_passing.sl:25:23: warning: `textureinfo` is not supported yet: texture maps come in a later version; the shader checks, but cannot be compiled to Rust until it is",
         ],
     ),
     (
         "tests/rsl/constructs/texture_channel.sl",
         &[
-            "tests/rsl/constructs/texture_channel.sl:13:21: error: `texture` is not supported yet: texture maps come in a later version",
-            "tests/rsl/constructs/texture_channel.sl:14:21: error: `texture` is not supported yet: texture maps come in a later version",
-            "tests/rsl/constructs/texture_channel.sl:15:28: error: `texture` is not supported yet: texture maps come in a later version",
-            "tests/rsl/constructs/texture_channel.sl:16:21: error: `texture` is not supported yet: texture maps come in a later version",
-            "tests/rsl/constructs/texture_channel.sl:17:24: error: `texture` is not supported yet: texture maps come in a later version",
-            "tests/rsl/constructs/texture_channel.sl:18:21: error: `environment` is not supported yet: texture maps come in a later version",
-            "tests/rsl/constructs/texture_channel.sl:19:16: error: `shadow` is not supported yet: texture maps come in a later version",
-            "tests/rsl/constructs/texture_channel.sl:20:26: error: `texture` is not supported yet: texture maps come in a later version",
+            "tests/rsl/constructs/texture_channel.sl:13:21: warning: `texture` is not supported yet: texture maps come in a later version; the shader checks, but cannot be compiled to Rust until it is",
+            "tests/rsl/constructs/texture_channel.sl:14:21: warning: `texture` is not supported yet: texture maps come in a later version; the shader checks, but cannot be compiled to Rust until it is",
+            "tests/rsl/constructs/texture_channel.sl:15:28: warning: `texture` is not supported yet: texture maps come in a later version; the shader checks, but cannot be compiled to Rust until it is",
+            "tests/rsl/constructs/texture_channel.sl:16:21: warning: `texture` is not supported yet: texture maps come in a later version; the shader checks, but cannot be compiled to Rust until it is",
+            "tests/rsl/constructs/texture_channel.sl:17:24: warning: `texture` is not supported yet: texture maps come in a later version; the shader checks, but cannot be compiled to Rust until it is",
+            "tests/rsl/constructs/texture_channel.sl:18:21: warning: `environment` is not supported yet: texture maps come in a later version; the shader checks, but cannot be compiled to Rust until it is",
+            "tests/rsl/constructs/texture_channel.sl:19:16: warning: `shadow` is not supported yet: texture maps come in a later version; the shader checks, but cannot be compiled to Rust until it is",
+            "tests/rsl/constructs/texture_channel.sl:20:26: warning: `texture` is not supported yet: texture maps come in a later version; the shader checks, but cannot be compiled to Rust until it is",
         ],
     ),
 ];
@@ -132,16 +132,28 @@ fn the_valid_corpus_checks() {
         let lines = rendered(path);
         let errors: Vec<&str> =
             lines.iter().filter(|l| l.contains(": error: ")).map(String::as_str).collect();
-        let known: &[&str] = KNOWN_ERRORS.iter().find(|(f, _)| *f == name).map_or(&[], |(_, e)| e);
-        if errors != known {
-            problems.push(format!("{name}: errors {errors:#?}, expected {known:#?}"));
+        if !errors.is_empty() {
+            problems.push(format!("{name}: errors {errors:#?}"));
         }
-        warnings.extend(lines.into_iter().filter(|l| l.contains(": warning: ")));
+        let not_yet: Vec<&str> = lines
+            .iter()
+            .filter(|l| l.contains("is not supported yet"))
+            .map(String::as_str)
+            .collect();
+        let known: &[&str] = NOT_YET.iter().find(|(f, _)| *f == name).map_or(&[], |(_, e)| e);
+        if not_yet != known {
+            problems.push(format!("{name}: not-yet warnings {not_yet:#?}, expected {known:#?}"));
+        }
+        warnings.extend(
+            lines
+                .into_iter()
+                .filter(|l| l.contains(": warning: ") && !l.contains("is not supported yet")),
+        );
     }
     assert!(problems.is_empty(), "{}", problems.join("\n"));
     assert_eq!(warnings, WARNINGS);
     // Every known exception is a file of the corpus.
-    for (f, _) in KNOWN_ERRORS {
+    for (f, _) in NOT_YET {
         assert!(files.iter().any(|p| relative(p) == *f), "{f} is not in the corpus");
     }
 }

@@ -482,9 +482,15 @@ impl Checker<'_> {
         };
         let b: &'static Builtin = cands[chosen.index];
         if let Some(m) = b.unsupported_message() {
-            self.flush_all(checked);
-            self.error(callee.span, m);
-            return Typed::bad(want.unwrap_or(chosen.result), span);
+            if matches!(b.props.support, crate::builtins::Support::NotYet(_)) {
+                // Valid RSL that the back end cannot translate yet: `rslc check` accepts it
+                // with a warning, code generation refuses it with an error.
+                self.warning(callee.span, msg::not_yet_translatable(&m));
+            } else {
+                self.flush_all(checked);
+                self.error(callee.span, m);
+                return Typed::bad(want.unwrap_or(chosen.result), span);
+            }
         }
         let typed = self.settle_args(args, checked, &chosen, &b.sig);
         let types: Vec<Type> = typed.iter().map(Typed::ty).collect();
