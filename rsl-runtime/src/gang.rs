@@ -36,6 +36,12 @@ impl<const W: usize> Mask<W> {
     pub const ALL: Mask<W> = Mask([true; W]);
     pub const NONE: Mask<W> = Mask([false; W]);
 
+    /// The lanes for which `f(lane)` holds.
+    #[inline]
+    pub fn from_fn(f: impl FnMut(usize) -> bool) -> Mask<W> {
+        Mask(std::array::from_fn(f))
+    }
+
     /// The first `n` lanes (all of them when `n >= W`): the mask of a gang at the grid's tail.
     #[inline]
     pub fn first(n: usize) -> Mask<W> {

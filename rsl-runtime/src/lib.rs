@@ -17,12 +17,17 @@ pub use glam;
 
 pub mod context;
 pub mod derivatives;
+pub mod exec;
 pub mod gang;
 pub mod grid;
+pub mod illum;
 pub mod info;
 pub mod light;
 pub mod ops;
 pub mod registry;
 pub mod services;
 pub mod shader;
+pub mod spaces;
 pub mod value;
+pub mod varying;
+pub mod wide;

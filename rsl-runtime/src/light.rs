@@ -159,7 +159,7 @@ pub(crate) fn evaluate_lights(
         let mut g = light_grid(surface, ps, inst.shader_space);
         let saved_space = ctx.shader_space;
         ctx.shader_space = inst.shader_space;
-        let (emission, outputs) = if overrides.is_empty() {
+        let (emission, mut outputs) = if overrides.is_empty() {
             let e = inst.shader.light(&mut g, ctx);
             (e, inst.shader.outputs())
         } else {
@@ -167,6 +167,13 @@ pub(crate) fn evaluate_lights(
             let e = shader.light(&mut g, ctx);
             (e, shader.outputs())
         };
+        // Output parameters the light computed for this grid replace their stored values.
+        for (name, value) in std::mem::take(&mut g.outputs) {
+            match outputs.iter_mut().find(|(k, _)| *k == name) {
+                Some(slot) => slot.1 = value,
+                None => outputs.push((name, value)),
+            }
+        }
         ctx.shader_space = saved_space;
         let n = g.len();
         let l = Triples::from_fn(n, |k| -g.l.get(k));

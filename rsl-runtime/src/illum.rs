@@ -1,0 +1,177 @@
+//! The surface side of lighting in generated code: the lights of one `illuminance` (or of
+//! `diffuse`, `specular`, `phong`, `ambient`) evaluated once per grid, the cone test, and the
+//! sums the lighting shadeops make over the lights, per gang and over the whole grid.
+//!
+//! The terms are those of [`crate::ops::lighting`]; a light with a parameter `__nondiffuse`
+//! (`__nonspecular`) that is not 0 is skipped by `diffuse` (`specular` and `phong`).
+
+use std::sync::Arc;
+
+use glam::Vec3;
+
+use crate::context::ShadeCtx;
+use crate::gang::{Lanes3, Mask};
+use crate::light::{LightSample, category_matches};
+use crate::ops::lighting;
+use crate::value::Value;
+use crate::wide::{Wide3, WideMask};
+
+/// The lights evaluated for one set of shaded points, with their opt-out flags.
+#[derive(Clone, Debug)]
+pub struct LightSet {
+    pub samples: Arc<Vec<LightSample>>,
+    nondiffuse: Vec<bool>,
+    nonspecular: Vec<bool>,
+}
+
+fn flag(s: &LightSample, name: &str) -> bool {
+    s.outputs.iter().any(|(k, v)| k == name && matches!(v, Value::Float(f) if *f != 0.0))
+}
+
+impl LightSet {
+    pub fn new(samples: Arc<Vec<LightSample>>) -> LightSet {
+        let nondiffuse = samples.iter().map(|s| flag(s, "__nondiffuse")).collect();
+        let nonspecular = samples.iter().map(|s| flag(s, "__nonspecular")).collect();
+        LightSet { samples, nondiffuse, nonspecular }
+    }
+
+    pub fn iter(&self) -> impl Iterator<Item = &LightSample> {
+        self.samples.iter()
+    }
+}
+
+/// Whether the direction `l` lies within the cone around `axis` whose half-angle has cosine
+/// `cos_angle`. A zero `l` or `axis` counts as inside; a half-angle of PI or more (cosine -1)
+/// is the whole sphere.
+#[inline]
+pub fn in_cone(l: Vec3, axis: Vec3, cos_angle: f32) -> bool {
+    if cos_angle <= -1.0 {
+        return true;
+    }
+    let len = (l.length_squared() * axis.length_squared()).sqrt();
+    len == 0.0 || l.dot(axis) >= cos_angle * len
+}
+
+/// Whether a light takes part in an `illuminance` with category expression `category`: not
+/// ambient, and its categories match.
+pub fn takes_part(ctx: &ShadeCtx, s: &LightSample, category: &str) -> bool {
+    if s.is_ambient() {
+        return false;
+    }
+    let cats = ctx.lights.get(s.light).map(|l| l.categories.as_slice()).unwrap_or(&[]);
+    category_matches(category, cats)
+}
+
+/// A light's parameter (after it ran) for `light:NAME` and `lightsource("NAME", var)`.
+pub fn param<'a>(s: &'a LightSample, name: &str) -> Option<&'a Value> {
+    s.outputs.iter().find(|(k, _)| k == name).map(|(_, v)| v)
+}
+
+/// Whether point `k` receives light from `s` (false past the grid's end).
+#[inline]
+pub fn lit(s: &LightSample, k: usize) -> bool {
+    k < s.cl.len() && s.lit(k)
+}
+
+#[inline]
+fn get(t: &crate::grid::Triples, k: usize) -> Vec3 {
+    if k < t.len() { t.get(k) } else { Vec3::ZERO }
+}
+
+/// L (toward the light), Cl and Ol of light `s` at point `k` (0 past the grid's end).
+#[inline]
+pub fn at(s: &LightSample, k: usize) -> (Vec3, Vec3, Vec3) {
+    (get(&s.l, k), get(&s.cl, k), get(&s.ol, k))
+}
+
+/// The lanes `base..base+W` of a light's L, Cl and Ol, and where it shines.
+#[inline]
+pub fn lanes<const W: usize>(
+    s: &LightSample,
+    base: usize,
+) -> (Lanes3<W>, Lanes3<W>, Lanes3<W>, Mask<W>) {
+    let l = Lanes3::from_fn(|i| get(&s.l, base + i));
+    let cl = Lanes3::from_fn(|i| get(&s.cl, base + i));
+    let ol = Lanes3::from_fn(|i| get(&s.ol, base + i));
+    (l, cl, ol, Mask(std::array::from_fn(|i| lit(s, base + i))))
+}
+
+/// A light's L, Cl and Ol over the whole grid of `n` points, and where it shines.
+pub fn wide(s: &LightSample, n: usize) -> (Wide3, Wide3, Wide3, WideMask) {
+    let l = Wide3::from_fn(n, |k| get(&s.l, k));
+    let cl = Wide3::from_fn(n, |k| get(&s.cl, k));
+    let ol = Wide3::from_fn(n, |k| get(&s.ol, k));
+    (l, cl, ol, WideMask::from_fn(n, |k| lit(s, k)))
+}
+
+/// The cosine of the half-angle PI/2 of the lighting shadeops' cone.
+const HEMISPHERE: f32 = 0.0;
+
+/// `ambient()` at point `k`.
+pub fn ambient_at(set: &LightSet, k: usize) -> Vec3 {
+    set.iter().filter(|s| s.is_ambient()).map(|s| get(&s.cl, k)).sum()
+}
+
+/// `diffuse(n)` at point `k`.
+pub fn diffuse_at(set: &LightSet, k: usize, n: Vec3) -> Vec3 {
+    let mut acc = Vec3::ZERO;
+    for (i, s) in set.iter().enumerate() {
+        if set.nondiffuse[i] || !lit(s, k) {
+            continue;
+        }
+        let (l, cl, _) = at(s, k);
+        if in_cone(l, n, HEMISPHERE) {
+            acc += lighting::diffuse_term(cl, l, n);
+        }
+    }
+    acc
+}
+
+/// `specular(n, v, roughness)` at point `k`.
+pub fn specular_at(set: &LightSet, k: usize, n: Vec3, v: Vec3, roughness: f32) -> Vec3 {
+    let mut acc = Vec3::ZERO;
+    for (i, s) in set.iter().enumerate() {
+        if set.nonspecular[i] || !lit(s, k) {
+            continue;
+        }
+        let (l, cl, _) = at(s, k);
+        if in_cone(l, n, HEMISPHERE) {
+            acc += lighting::specular_term(cl, l, n, v, roughness);
+        }
+    }
+    acc
+}
+
+/// `phong(n, v, size)` at point `k`.
+pub fn phong_at(set: &LightSet, k: usize, n: Vec3, v: Vec3, size: f32) -> Vec3 {
+    let r = lighting::phong_reflection(n, v);
+    let mut acc = Vec3::ZERO;
+    for (i, s) in set.iter().enumerate() {
+        if set.nonspecular[i] || !lit(s, k) {
+            continue;
+        }
+        let (l, cl, _) = at(s, k);
+        if in_cone(l, n, HEMISPHERE) {
+            acc += lighting::phong_term_with(cl, l, r, size);
+        }
+    }
+    acc
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cone_test_uses_the_half_angle() {
+        let axis = Vec3::Z;
+        let c45 = std::f32::consts::FRAC_PI_4.cos();
+        assert!(in_cone(Vec3::new(0.0, 0.5, 1.0), axis, c45));
+        assert!(!in_cone(Vec3::new(0.0, 2.0, 1.0), axis, c45));
+        assert!(in_cone(-Vec3::Z, axis, -1.0));
+        assert!(in_cone(Vec3::ZERO, axis, 0.9));
+        // Exactly on the hemisphere's edge counts as inside.
+        assert!(in_cone(Vec3::X, axis, 0.0));
+        assert!(!in_cone(-Vec3::Z, axis, 0.0));
+    }
+}
