@@ -31,9 +31,7 @@ fn pick(name: &str, args: &[Type], expected: Option<Type>) -> (String, bool) {
         ),
         Resolution::Ambiguous(ms) => panic!(
             "{name}{args:?}: ambiguous: {:?}",
-            ms.iter()
-                .map(|m| m.candidate.sig.to_string())
-                .collect::<Vec<_>>()
+            ms.iter().map(|m| m.candidate.sig.to_string()).collect::<Vec<_>>()
         ),
     }
 }
@@ -57,38 +55,20 @@ fn noise_is_chosen_by_context() {
     assert_eq!(chosen("noise", &[P], Some(F)), "float noise(point p)");
     assert_eq!(chosen("noise", &[P], Some(V)), "vector noise(point p)");
     // Without context: float, flagged so the checker warns.
-    assert_eq!(
-        pick("noise", &[P], None),
-        ("float noise(point p)".into(), true)
-    );
+    assert_eq!(pick("noise", &[P], None), ("float noise(point p)".into(), true));
     // With context the choice is not a default.
     assert!(!pick("noise", &[P], Some(C)).1);
     // No normal noise: a point-like result converts best, table order picks point.
-    assert_eq!(
-        pick("noise", &[P], Some(N)),
-        ("point noise(point p)".into(), true)
-    );
+    assert_eq!(pick("noise", &[P], Some(N)), ("point noise(point p)".into(), true));
     // Dimensions come from the arguments.
     assert_eq!(chosen("noise", &[F], Some(F)), "float noise(float v)");
-    assert_eq!(
-        chosen("noise", &[F, F], Some(C)),
-        "color noise(float u, float v)"
-    );
-    assert_eq!(
-        chosen("noise", &[P, F], Some(F)),
-        "float noise(point p, float t)"
-    );
+    assert_eq!(chosen("noise", &[F, F], Some(C)), "color noise(float u, float v)");
+    assert_eq!(chosen("noise", &[P, F], Some(F)), "float noise(point p, float t)");
     // A vector or normal argument uses the point form; a triple literal too.
     assert_eq!(chosen("noise", &[N], Some(F)), "float noise(point p)");
-    assert_eq!(
-        chosen("noise", &[Type::Triple], Some(F)),
-        "float noise(point p)"
-    );
+    assert_eq!(chosen("noise", &[Type::Triple], Some(F)), "float noise(point p)");
     // cellnoise and pnoise follow the same rules.
-    assert_eq!(
-        chosen("cellnoise", &[P], Some(C)),
-        "color cellnoise(point p)"
-    );
+    assert_eq!(chosen("cellnoise", &[P], Some(C)), "color cellnoise(point p)");
     assert_eq!(
         chosen("pnoise", &[F, F, F, F], Some(F)),
         "float pnoise(float u, float v, uniform float uperiod, uniform float vperiod)"
@@ -107,37 +87,19 @@ fn pnoise_periods_must_be_uniform() {
 
 #[test]
 fn mix_float_versus_color() {
-    assert_eq!(
-        chosen("mix", &[F, F, F], None),
-        "float mix(float x, float y, float alpha)"
-    );
+    assert_eq!(chosen("mix", &[F, F, F], None), "float mix(float x, float y, float alpha)");
     // Arguments decide before the context: a float mix assigned to a color stays float.
-    assert_eq!(
-        chosen("mix", &[F, F, F], Some(C)),
-        "float mix(float x, float y, float alpha)"
-    );
-    assert_eq!(
-        chosen("mix", &[C, C, F], None),
-        "color mix(color x, color y, float alpha)"
-    );
+    assert_eq!(chosen("mix", &[F, F, F], Some(C)), "float mix(float x, float y, float alpha)");
+    assert_eq!(chosen("mix", &[C, C, F], None), "color mix(color x, color y, float alpha)");
     // A float beside a color is promoted.
     let m = builtins().resolve("mix", &[C, F, F], None);
     let m = m.found().unwrap();
-    assert_eq!(
-        m.candidate.sig.to_string(),
-        "color mix(color x, color y, float alpha)"
-    );
+    assert_eq!(m.candidate.sig.to_string(), "color mix(color x, color y, float alpha)");
     assert_eq!(m.args[1].conversion, Conversion::Promote);
     assert_eq!(m.args[1].target, C);
     // Per-component alpha.
-    assert_eq!(
-        chosen("mix", &[C, C, C], None),
-        "color mix(color x, color y, color alpha)"
-    );
-    assert_eq!(
-        chosen("mix", &[P, V, F], None),
-        "point mix(point x, point y, float alpha)"
-    );
+    assert_eq!(chosen("mix", &[C, C, C], None), "color mix(color x, color y, color alpha)");
+    assert_eq!(chosen("mix", &[P, V, F], None), "point mix(point x, point y, float alpha)");
     // Colors and points do not mix.
     no_match("mix", &[P, C, F]);
     // Two untyped triples: color or point? Only the context can say.
@@ -157,18 +119,12 @@ fn mix_float_versus_color() {
 
 #[test]
 fn transform_forms() {
-    assert_eq!(
-        chosen("transform", &[S, P], None),
-        "point transform(uniform string to, point p)"
-    );
+    assert_eq!(chosen("transform", &[S, P], None), "point transform(uniform string to, point p)");
     assert_eq!(
         chosen("transform", &[S, S, P], None),
         "point transform(uniform string from, uniform string to, point p)"
     );
-    assert_eq!(
-        chosen("transform", &[M, P], None),
-        "point transform(matrix m, point p)"
-    );
+    assert_eq!(chosen("transform", &[M, P], None), "point transform(matrix m, point p)");
     assert_eq!(
         chosen("transform", &[S, M, P], None),
         "point transform(uniform string from, matrix m, point p)"
@@ -191,19 +147,13 @@ fn transform_forms() {
         chosen("vtransform", &[S, S, N], None),
         "vector vtransform(uniform string from, uniform string to, vector v)"
     );
-    assert_eq!(
-        chosen("ntransform", &[M, N], None),
-        "normal ntransform(matrix m, normal n)"
-    );
+    assert_eq!(chosen("ntransform", &[M, N], None), "normal ntransform(matrix m, normal n)");
     assert_eq!(
         chosen("mtransform", &[S, M], None),
         "matrix mtransform(uniform string to, matrix m)"
     );
     let reasons = no_match("transform", &[S, C]);
-    assert!(
-        reasons.iter().any(|r| r.contains("do not mix")),
-        "{reasons:?}"
-    );
+    assert!(reasons.iter().any(|r| r.contains("do not mix")), "{reasons:?}");
     no_match("transform", &[P]);
     // Space names must be uniform.
     let m = builtins().resolve("transform", &[S, S, P], None);
@@ -213,37 +163,22 @@ fn transform_forms() {
 
 #[test]
 fn min_and_max_take_two_or_more() {
-    assert_eq!(
-        chosen("min", &[F, F, F], None),
-        "float min(float a, float b, float ...)"
-    );
+    assert_eq!(chosen("min", &[F, F, F], None), "float min(float a, float b, float ...)");
     let m = builtins().resolve("max", &[P, P, F], None);
     let m = m.found().unwrap();
-    assert_eq!(
-        m.candidate.sig.to_string(),
-        "point max(point a, point b, point ...)"
-    );
+    assert_eq!(m.candidate.sig.to_string(), "point max(point a, point b, point ...)");
     assert_eq!(m.result, P);
     assert_eq!(m.args[2].role, ArgRole::Repeat);
     assert_eq!(m.args[2].conversion, Conversion::Promote);
-    assert_eq!(
-        chosen("min", &[C, F, F, F], None),
-        "color min(color a, color b, color ...)"
-    );
+    assert_eq!(chosen("min", &[C, F, F, F], None), "color min(color a, color b, color ...)");
     let reasons = no_match("min", &[F]);
-    assert!(
-        reasons.iter().all(|r| r.contains("at least 2")),
-        "{reasons:?}"
-    );
+    assert!(reasons.iter().all(|r| r.contains("at least 2")), "{reasons:?}");
     // A vector and a normal: both point-like forms fit equally; table order picks vector.
     assert_eq!(
         pick("min", &[N, V], None),
         ("vector min(vector a, vector b, vector ...)".into(), true)
     );
-    assert_eq!(
-        chosen("clamp", &[N, F, F], None),
-        "normal clamp(normal a, normal min, normal max)"
-    );
+    assert_eq!(chosen("clamp", &[N, F, F], None), "normal clamp(normal a, normal min, normal max)");
 }
 
 #[test]
@@ -258,16 +193,9 @@ fn spline_list_versus_array() {
         "float spline(uniform string basis, float value, float f1, float f2, float f3, \
          float f4, float ...)"
     );
+    assert_eq!(chosen("spline", &[F, knots], None), "float spline(float value, float knots[])");
     assert_eq!(
-        chosen("spline", &[F, knots], None),
-        "float spline(float value, float knots[])"
-    );
-    assert_eq!(
-        chosen(
-            "spline",
-            &[S, F, arr(BaseType::Color, ArrayLen::Unsized)],
-            None
-        ),
+        chosen("spline", &[S, F, arr(BaseType::Color, ArrayLen::Unsized)], None),
         "color spline(uniform string basis, float value, color knots[])"
     );
     assert_eq!(
@@ -286,26 +214,10 @@ fn spline_list_versus_array() {
 
 #[test]
 fn derivatives_return_vectors_for_point_likes() {
-    assert_eq!(
-        builtins().resolve("Du", &[P], None).found().unwrap().result,
-        V
-    );
-    assert_eq!(
-        builtins().resolve("Dv", &[N], None).found().unwrap().result,
-        V
-    );
-    assert_eq!(
-        builtins().resolve("Du", &[C], None).found().unwrap().result,
-        C
-    );
-    assert_eq!(
-        builtins()
-            .resolve("Deriv", &[F, F], None)
-            .found()
-            .unwrap()
-            .result,
-        F
-    );
+    assert_eq!(builtins().resolve("Du", &[P], None).found().unwrap().result, V);
+    assert_eq!(builtins().resolve("Dv", &[N], None).found().unwrap().result, V);
+    assert_eq!(builtins().resolve("Du", &[C], None).found().unwrap().result, C);
+    assert_eq!(builtins().resolve("Deriv", &[F, F], None).found().unwrap().result, F);
     for b in builtins().lookup("Du") {
         assert!(b.props.derivatives && b.props.reads == ["du"]);
     }
@@ -321,24 +233,15 @@ fn output_arguments_must_match_exactly() {
     assert!(m.args[5].output && m.args[6].output);
     assert_eq!(m.args[6].target, V);
     // setxcomp writes its point-like argument; any point-like variable will do.
-    assert_eq!(
-        chosen("setxcomp", &[V, F], None),
-        "void setxcomp(output vector p, float x)"
-    );
+    assert_eq!(chosen("setxcomp", &[V, F], None), "void setxcomp(output vector p, float x)");
     // But a float variable cannot receive a color through promotion.
     let reasons = no_match("setcomp", &[F, F, F]);
     assert!(
-        reasons
-            .iter()
-            .any(|r| r.contains("output argument must be a color variable")),
+        reasons.iter().any(|r| r.contains("output argument must be a color variable")),
         "{reasons:?}"
     );
     // Message passing writes a value of any type.
-    let m = builtins().resolve(
-        "attribute",
-        &[S, arr(BaseType::Float, ArrayLen::Fixed(3))],
-        None,
-    );
+    let m = builtins().resolve("attribute", &[S, arr(BaseType::Float, ArrayLen::Fixed(3))], None);
     let m = m.found().unwrap();
     assert!(m.args[1].output);
     assert_eq!(m.args[1].target, arr(BaseType::Float, ArrayLen::Fixed(3)));
@@ -355,10 +258,7 @@ fn name_value_parameter_lists() {
         chosen("texture", &[S, S, F], Some(F)),
         "float texture(uniform string name, ...params)"
     );
-    assert_eq!(
-        chosen("texture", &[S], Some(F)),
-        "float texture(uniform string name, ...params)"
-    );
+    assert_eq!(chosen("texture", &[S], Some(F)), "float texture(uniform string name, ...params)");
     // An odd list, or a name that is not a string.
     no_match("texture", &[S, F]);
     no_match("trace", &[P, V, F, F]);
@@ -368,51 +268,24 @@ fn name_value_parameter_lists() {
     assert_eq!(m.args[3].role, ArgRole::ParamValue);
     // getlights() and getlights("category", c)
     assert_eq!(
-        builtins()
-            .resolve("getlights", &[], None)
-            .found()
-            .unwrap()
-            .result,
+        builtins().resolve("getlights", &[], None).found().unwrap().result,
         arr(BaseType::Shader, ArrayLen::Unsized)
     );
-    assert!(
-        builtins()
-            .resolve("getlights", &[S, S], None)
-            .found()
-            .is_some()
-    );
-    let known: Vec<&str> = builtins().lookup("getshaders")[0]
-        .props
-        .named_params
-        .iter()
-        .map(|p| p.name)
-        .collect();
+    assert!(builtins().resolve("getlights", &[S, S], None).found().is_some());
+    let known: Vec<&str> =
+        builtins().lookup("getshaders")[0].props.named_params.iter().map(|p| p.name).collect();
     assert_eq!(known, ["category"]);
 }
 
 #[test]
 fn variadic_strings() {
-    assert_eq!(
-        builtins()
-            .resolve("concat", &[S, S, S, S], None)
-            .found()
-            .unwrap()
-            .result,
-        S
-    );
+    assert_eq!(builtins().resolve("concat", &[S, S, S, S], None).found().unwrap().result, S);
     no_match("concat", &[S]);
     no_match("concat", &[S, F]);
     let m = builtins().resolve("printf", &[S, F, P, C, M, S], None);
     assert_eq!(m.found().unwrap().result, Type::Void);
     no_match("printf", &[F]);
-    assert_eq!(
-        builtins()
-            .resolve("format", &[S, P], None)
-            .found()
-            .unwrap()
-            .result,
-        S
-    );
+    assert_eq!(builtins().resolve("format", &[S, P], None).found().unwrap().result, S);
 }
 
 #[test]
@@ -422,14 +295,7 @@ fn arrays_bind_the_type_variable() {
     let m = builtins().resolve("push", &[fr, F], None);
     let m = m.found().unwrap();
     assert!(m.args[0].output && m.args[0].resizable);
-    assert_eq!(
-        builtins()
-            .resolve("pop", &[cr], None)
-            .found()
-            .unwrap()
-            .result,
-        C
-    );
+    assert_eq!(builtins().resolve("pop", &[cr], None).found().unwrap().result, C);
     // push(colors, 1): the float is promoted to the element type.
     let m = builtins().resolve("push", &[cr, F], None);
     assert_eq!(m.found().unwrap().args[1].conversion, Conversion::Promote);
@@ -440,29 +306,15 @@ fn arrays_bind_the_type_variable() {
     no_match("push", &[fr, C]);
     no_match("push", &[arr(BaseType::String, ArrayLen::Resizable), F]);
     // arraylength works on any array and is uniform.
-    let m = builtins().resolve(
-        "arraylength",
-        &[arr(BaseType::Shader, ArrayLen::Unsized)],
-        None,
-    );
+    let m = builtins().resolve("arraylength", &[arr(BaseType::Shader, ArrayLen::Unsized)], None);
     let m = m.found().unwrap();
-    assert_eq!(
-        (m.result, m.candidate.sig.ret_class),
-        (F, Some(Class::Uniform))
-    );
+    assert_eq!((m.result, m.candidate.sig.ret_class), (F, Some(Class::Uniform)));
     no_match("arraylength", &[F]);
 }
 
 #[test]
 fn co_shader_functions() {
-    assert_eq!(
-        builtins()
-            .resolve("getshader", &[S], None)
-            .found()
-            .unwrap()
-            .result,
-        Type::SHADER
-    );
+    assert_eq!(builtins().resolve("getshader", &[S], None).found().unwrap().result, Type::SHADER);
     assert_eq!(
         chosen("getvar", &[Type::SHADER, S], None),
         "float getvar(shader s, uniform string name)"
@@ -472,11 +324,7 @@ fn co_shader_functions() {
         "float getvar(shader s, uniform string name, output any value)"
     );
     assert_eq!(
-        builtins()
-            .resolve("hasmethod", &[Type::SHADER, S], None)
-            .found()
-            .unwrap()
-            .result,
+        builtins().resolve("hasmethod", &[Type::SHADER, S], None).found().unwrap().result,
         F
     );
 }
@@ -498,10 +346,8 @@ fn argument_count_errors_say_what_was_expected() {
     let reasons = no_match("sqrt", &[C]);
     assert_eq!(
         reasons,
-        [
-            "argument 1: a color cannot be converted to a float: pick a component (comp, xcomp, \
-          ycomp, zcomp)"
-        ]
+        ["argument 1: a color cannot be converted to a float: pick a component (comp, xcomp, \
+          ycomp, zcomp)"]
     );
 }
 
@@ -530,20 +376,12 @@ fn grid_barriers_are_marked() {
         assert_eq!(b.props.derivatives, b.sig.params.len() == 2, "{}", b.sig);
     }
     // Filtered texture lookups are barriers too (once textures are supported).
-    assert!(
-        builtins()
-            .lookup("texture")
-            .iter()
-            .any(|b| b.props.derivatives)
-    );
+    assert!(builtins().lookup("texture").iter().any(|b| b.props.derivatives));
 }
 
 #[test]
 fn lighting_functions_are_marked() {
-    assert_eq!(
-        names_with(|b| b.props.lights),
-        set(&["ambient", "diffuse", "specular", "phong"])
-    );
+    assert_eq!(names_with(|b| b.props.lights), set(&["ambient", "diffuse", "specular", "phong"]));
     for name in ["ambient", "diffuse", "specular", "phong"] {
         for b in builtins().lookup(name) {
             assert!(b.props.kinds.contains(ShaderKind::Surface));
@@ -598,18 +436,10 @@ fn unsupported_entries_say_why() {
     // A call with any arguments still finds the entry, so the checker can name the reason.
     let m = builtins().resolve("rayserver", &[P, V, F], Some(C));
     assert!(m.found().unwrap().candidate.unsupported_message().is_some());
-    assert!(
-        builtins().lookup("bump")[0]
-            .unsupported_message()
-            .unwrap()
-            .contains("obsolete")
-    );
+    assert!(builtins().lookup("bump")[0].unsupported_message().unwrap().contains("obsolete"));
     // The standard ones are supported.
     for name in ["trace", "occlusion", "noise", "getlights", "diffuse"] {
-        assert!(
-            builtins().lookup(name)[0].unsupported_message().is_none(),
-            "{name}"
-        );
+        assert!(builtins().lookup(name)[0].unsupported_message().is_none(), "{name}");
     }
 }
 
@@ -636,11 +466,7 @@ fn no_duplicate_signatures() {
         let key = (
             b.sig.name.clone(),
             b.sig.ret,
-            b.sig
-                .params
-                .iter()
-                .map(|p| (p.ty, p.output))
-                .collect::<Vec<_>>(),
+            b.sig.params.iter().map(|p| (p.ty, p.output)).collect::<Vec<_>>(),
             b.sig.rest,
         );
         assert!(seen.insert(key), "duplicate: {}", b.sig);
@@ -663,14 +489,7 @@ fn return_type_overloads_list_float_first() {
             );
         }
     }
-    for name in [
-        "noise",
-        "pnoise",
-        "cellnoise",
-        "random",
-        "texture",
-        "environment",
-    ] {
+    for name in ["noise", "pnoise", "cellnoise", "random", "texture", "environment"] {
         let first = &builtins().lookup(name)[0];
         assert_eq!(first.sig.ret, SigType::Type(F), "{name}");
     }
@@ -710,11 +529,7 @@ fn outputs_are_marked() {
     for b in builtins().iter() {
         let side_effect = ["printf", "bake"].contains(&b.name());
         if b.sig.ret == SigType::Type(Type::Void) && !side_effect {
-            assert!(
-                b.sig.has_output(),
-                "{} returns nothing and writes nothing",
-                b.sig
-            );
+            assert!(b.sig.has_output(), "{} returns nothing and writes nothing", b.sig);
         }
     }
     // Every `any` parameter is an output (message passing) or a variadic value.
@@ -724,11 +539,7 @@ fn outputs_are_marked() {
                 assert!(p.output, "{}: {} should be output", b.sig, p.name);
             }
             if p.resizable {
-                assert!(
-                    p.output,
-                    "{}: {} is resized, so it is written",
-                    b.sig, p.name
-                );
+                assert!(p.output, "{}: {} is resized, so it is written", b.sig, p.name);
             }
         }
     }
@@ -746,10 +557,7 @@ fn open_signatures_only_on_unsupported_entries() {
         }
         if matches!(b.sig.ret, SigType::Var | SigType::VarArray) {
             assert!(
-                b.sig
-                    .params
-                    .iter()
-                    .any(|p| matches!(p.ty, SigType::Var | SigType::VarArray)),
+                b.sig.params.iter().any(|p| matches!(p.ty, SigType::Var | SigType::VarArray)),
                 "{}: the result's type variable is bound by no parameter",
                 b.sig
             );
@@ -759,20 +567,9 @@ fn open_signatures_only_on_unsupported_entries() {
 
 #[test]
 fn uniform_arguments_are_marked() {
-    let param_uniform = |b: &Builtin, name: &str| {
-        b.sig
-            .params
-            .iter()
-            .find(|p| p.name == name)
-            .map(|p| p.uniform)
-    };
-    for fname in [
-        "transform",
-        "vtransform",
-        "ntransform",
-        "mtransform",
-        "ctransform",
-    ] {
+    let param_uniform =
+        |b: &Builtin, name: &str| b.sig.params.iter().find(|p| p.name == name).map(|p| p.uniform);
+    for fname in ["transform", "vtransform", "ntransform", "mtransform", "ctransform"] {
         for b in builtins().lookup(fname) {
             for space in ["from", "to"] {
                 if let Some(u) = param_uniform(b, space) {
@@ -783,13 +580,7 @@ fn uniform_arguments_are_marked() {
     }
     for b in builtins().lookup("pnoise") {
         for p in &b.sig.params {
-            assert_eq!(
-                p.uniform,
-                p.name.ends_with("period"),
-                "{}: {}",
-                b.sig,
-                p.name
-            );
+            assert_eq!(p.uniform, p.name.ends_with("period"), "{}: {}", b.sig, p.name);
         }
     }
     for fname in ["texture", "environment", "shadow", "textureinfo", "spline"] {
@@ -817,17 +608,12 @@ fn rendered_table_reparses_line_by_line() {
             assert!(headers.insert(h.to_string()), "category {h} appears twice");
             continue;
         }
-        let (sig, _remarks) = line
-            .split_once(';')
-            .expect("every line ends its signature with ';'");
+        let (sig, _remarks) = line.split_once(';').expect("every line ends its signature with ';'");
         let parsed = parse_signature(sig).unwrap_or_else(|e| panic!("{line}: {e}"));
         let entry = entries.next().expect("more lines than entries");
         assert_eq!(parsed, entry.sig, "{line}");
     }
-    assert!(
-        entries.next().is_none(),
-        "entries missing from the rendering"
-    );
+    assert!(entries.next().is_none(), "entries missing from the rendering");
     assert!(text.contains(
         "varying color diffuse(normal N);  // uses lights; surface, volume, light shaders only; \
          reads P"
@@ -968,18 +754,8 @@ fn categories_cover_the_brief() {
         assert!(!builtins().contains(stmt), "{stmt}");
     }
     // shadername with 0 and 1 arguments.
-    assert!(
-        builtins()
-            .resolve("shadername", &[], None)
-            .found()
-            .is_some()
-    );
-    assert!(
-        builtins()
-            .resolve("shadername", &[S], None)
-            .found()
-            .is_some()
-    );
+    assert!(builtins().resolve("shadername", &[], None).found().is_some());
+    assert!(builtins().resolve("shadername", &[S], None).found().is_some());
 }
 
 // ------------------------------------------------------------------ globals and methods
@@ -1072,29 +848,14 @@ fn standard_methods() {
         assert_eq!(sig.has_output(), expect_outputs, "{}", m.name);
         assert!(sig.params.iter().all(|p| p.output));
     }
-    assert_eq!(
-        standard_method("surface").unwrap().role,
-        Some(ShaderKind::Surface)
-    );
-    assert_eq!(
-        standard_method("light").unwrap().role,
-        Some(ShaderKind::Light)
-    );
-    assert_eq!(
-        standard_method("volume").unwrap().role,
-        Some(ShaderKind::Volume)
-    );
-    assert_eq!(
-        standard_method("displacement").unwrap().role,
-        Some(ShaderKind::Displacement)
-    );
+    assert_eq!(standard_method("surface").unwrap().role, Some(ShaderKind::Surface));
+    assert_eq!(standard_method("light").unwrap().role, Some(ShaderKind::Light));
+    assert_eq!(standard_method("volume").unwrap().role, Some(ShaderKind::Volume));
+    assert_eq!(standard_method("displacement").unwrap().role, Some(ShaderKind::Displacement));
     assert_eq!(standard_method("opacity").unwrap().role, None);
     assert!(standard_method("initialize").is_none());
     let (_, light) = methods.iter().find(|(m, _)| m.name == "light").unwrap();
-    assert_eq!(
-        light.to_string(),
-        "void light(output vector L, output color Cl)"
-    );
+    assert_eq!(light.to_string(), "void light(output vector L, output color Cl)");
 }
 
 // ------------------------------------------------------------------ user functions
@@ -1114,18 +875,12 @@ fn user_function_overloads_rank_promotions_below_point_like_conversions() {
     // Exact beats everything.
     let c = parse_signature("float f(point a, point b, float c)").unwrap();
     let cands: Vec<&Signature> = vec![&a, &b, &c];
-    assert_eq!(
-        resolve(&cands, &[P, P, F], None).found().unwrap().candidate,
-        &c
-    );
+    assert_eq!(resolve(&cands, &[P, P, F], None).found().unwrap().candidate, &c);
     // Two user overloads that differ only in the result: like noise.
     let fl = parse_signature("float snoise(point p)").unwrap();
     let ve = parse_signature("vector snoise(point p)").unwrap();
     let cands: Vec<&Signature> = vec![&fl, &ve];
-    assert_eq!(
-        resolve(&cands, &[P], Some(V)).found().unwrap().candidate,
-        &ve
-    );
+    assert_eq!(resolve(&cands, &[P], Some(V)).found().unwrap().candidate, &ve);
     let m = resolve(&cands, &[P], None);
     let m = m.found().unwrap();
     assert!(m.by_default && m.candidate == &fl);
@@ -1154,30 +909,18 @@ fn result_classes_of_calls() {
     assert_eq!(class("pow", &[F, F], &[Constant, Constant], None), Constant);
     assert_eq!(class("noise", &[P], &[Uniform], None), Uniform);
     // faceforward(N, I) reads the varying Ng even when N and I are uniform.
-    assert_eq!(
-        class("faceforward", &[V, V], &[Uniform, Uniform], None),
-        Varying
-    );
-    assert_eq!(
-        class("faceforward", &[V, V, V], &[Uniform; 3], None),
-        Uniform
-    );
+    assert_eq!(class("faceforward", &[V, V], &[Uniform, Uniform], None), Varying);
+    assert_eq!(class("faceforward", &[V, V, V], &[Uniform; 3], None), Uniform);
     // A fixed result class wins over the arguments.
     let fv = arr(BaseType::Float, ArrayLen::Fixed(3));
     assert_eq!(class("arraylength", &[fv], &[Varying], None), Uniform);
     assert_eq!(class("ambient", &[], &[], None), Varying);
     // Output arguments do not make the result varying.
-    assert_eq!(
-        class("surface", &[S, F], &[Uniform, Varying], None),
-        Uniform
-    );
+    assert_eq!(class("surface", &[S, F], &[Uniform, Varying], None), Uniform);
     // random() follows its destination.
     assert_eq!(class("random", &[], &[], Some(Uniform)), Uniform);
     assert_eq!(class("random", &[], &[], None), Varying);
     // Unknown shader type: read globals count as varying.
     let r = builtins().resolve("faceforward", &[V, V], None);
-    assert_eq!(
-        r.found().unwrap().result_class(&[Uniform; 2], None, None),
-        Varying
-    );
+    assert_eq!(r.found().unwrap().result_class(&[Uniform; 2], None, None), Varying);
 }

@@ -201,12 +201,7 @@ fn negation() {
     for t in [F, C, P, V, N, M, T3] {
         assert_eq!(unary(UnaryOp::Neg, t).unwrap().result, t);
     }
-    for t in [
-        S,
-        SH,
-        Type::Void,
-        Type::Array(BaseType::Float, ArrayLen::Fixed(2)),
-    ] {
+    for t in [S, SH, Type::Void, Type::Array(BaseType::Float, ArrayLen::Fixed(2))] {
         assert!(unary(UnaryOp::Neg, t).is_err(), "{t}");
     }
 }
@@ -230,14 +225,8 @@ fn void_and_arrays_are_rejected_with_a_reason() {
 #[test]
 fn result_classes() {
     assert_eq!(result_class(Class::Uniform, Class::Varying), Class::Varying);
-    assert_eq!(
-        result_class(Class::Uniform, Class::Constant),
-        Class::Uniform
-    );
-    assert_eq!(
-        result_class(Class::Constant, Class::Constant),
-        Class::Constant
-    );
+    assert_eq!(result_class(Class::Uniform, Class::Constant), Class::Uniform);
+    assert_eq!(result_class(Class::Constant, Class::Constant), Class::Constant);
     assert_eq!(
         Ty::new(V, result_class(Class::Varying, Class::Uniform)).to_string(),
         "varying vector"
@@ -247,14 +236,8 @@ fn result_classes() {
 #[test]
 fn assignments() {
     // Plain assignment converts the value.
-    assert_eq!(
-        assign(AssignOp::Assign, C, F).unwrap().store,
-        Conversion::Promote
-    );
-    assert_eq!(
-        assign(AssignOp::Assign, N, V).unwrap().store,
-        Conversion::PointLike
-    );
+    assert_eq!(assign(AssignOp::Assign, C, F).unwrap().store, Conversion::Promote);
+    assert_eq!(assign(AssignOp::Assign, N, V).unwrap().store, Conversion::PointLike);
     assert!(assign(AssignOp::Assign, F, C).is_err());
     assert!(assign(AssignOp::Assign, P, C).is_err());
     // P -= Q stores a vector into a point: allowed (free point-like conversion).
@@ -262,10 +245,7 @@ fn assignments() {
     assert_eq!(t.operation.unwrap().result, V);
     assert_eq!(t.store, Conversion::PointLike);
     // Ci *= Oi
-    assert_eq!(
-        assign(AssignOp::Mul, C, C).unwrap().store,
-        Conversion::Exact
-    );
+    assert_eq!(assign(AssignOp::Mul, C, C).unwrap().store, Conversion::Exact);
     // f += Cs: color cannot be stored in a float.
     let e = assign(AssignOp::Add, F, C).unwrap_err();
     assert!(e.message.contains("gives color"), "{e}");

@@ -60,18 +60,11 @@ const fn ro(name: &'static str, ty: Type, class: Class, meaning: &'static str) -
 }
 
 const fn rw(name: &'static str, ty: Type, class: Class, meaning: &'static str) -> Global {
-    Global {
-        writable: true,
-        ..ro(name, ty, class, meaning)
-    }
+    Global { writable: true, ..ro(name, ty, class, meaning) }
 }
 
 const fn out(name: &'static str, ty: Type, class: Class, meaning: &'static str) -> Global {
-    Global {
-        writable: true,
-        result: true,
-        ..ro(name, ty, class, meaning)
-    }
+    Global { writable: true, result: true, ..ro(name, ty, class, meaning) }
 }
 
 const fn scoped(g: Global, scope: GlobalScope) -> Global {
@@ -94,12 +87,7 @@ const E: Global = ro("E", Type::POINT, U, "eye position");
 const I: Global = ro("I", Type::VECTOR, V, "incident ray direction, eye to P");
 const NCOMPS: Global = ro("ncomps", Type::FLOAT, U, "number of color components");
 const TIME: Global = ro("time", Type::FLOAT, U, "current shutter time");
-const DTIME: Global = ro(
-    "dtime",
-    Type::FLOAT,
-    U,
-    "time covered by this shading sample",
-);
+const DTIME: Global = ro("dtime", Type::FLOAT, U, "time covered by this shading sample");
 const DPDTIME: Global = ro("dPdtime", Type::VECTOR, V, "motion of P per unit time");
 const CI: Global = out("Ci", Type::COLOR, V, "outgoing color");
 const OI: Global = out("Oi", Type::COLOR, V, "outgoing opacity");
@@ -107,12 +95,7 @@ const OI: Global = out("Oi", Type::COLOR, V, "outgoing opacity");
 static SURFACE: &[Global] = &[
     CS,
     OS,
-    rw(
-        "P",
-        Type::POINT,
-        V,
-        "surface position (writable: see the policy above)",
-    ),
+    rw("P", Type::POINT, V, "surface position (writable: see the policy above)"),
     DPDU,
     DPDV,
     N_RW,
@@ -124,22 +107,11 @@ static SURFACE: &[Global] = &[
     S,
     T,
     scoped(
-        ro(
-            "L",
-            Type::VECTOR,
-            V,
-            "direction toward the light, not normalized",
-        ),
+        ro("L", Type::VECTOR, V, "direction toward the light, not normalized"),
         GlobalScope::Illuminance,
     ),
-    scoped(
-        ro("Cl", Type::COLOR, V, "light color"),
-        GlobalScope::Illuminance,
-    ),
-    scoped(
-        ro("Ol", Type::COLOR, V, "light opacity"),
-        GlobalScope::Illuminance,
-    ),
+    scoped(ro("Cl", Type::COLOR, V, "light color"), GlobalScope::Illuminance),
+    scoped(ro("Ol", Type::COLOR, V, "light opacity"), GlobalScope::Illuminance),
     E,
     I,
     NCOMPS,
@@ -163,12 +135,7 @@ static LIGHT: &[Global] = &[
     S,
     T,
     scoped(
-        out(
-            "L",
-            Type::VECTOR,
-            V,
-            "direction from the light toward the illuminated point",
-        ),
+        out("L", Type::VECTOR, V, "direction from the light toward the illuminated point"),
         GlobalScope::Illuminate,
     ),
     ro("Ps", Type::POINT, V, "the point being illuminated"),
@@ -184,38 +151,17 @@ static VOLUME: &[Global] = &[
     ro("P", Type::POINT, V, "ray end point"),
     ro("I", Type::VECTOR, V, "ray direction, toward P"),
     E,
-    out(
-        "Ci",
-        Type::COLOR,
-        V,
-        "color arriving at P, then leaving the ray origin",
-    ),
-    out(
-        "Oi",
-        Type::COLOR,
-        V,
-        "opacity arriving at P, then leaving the ray origin",
-    ),
+    out("Ci", Type::COLOR, V, "color arriving at P, then leaving the ray origin"),
+    out("Oi", Type::COLOR, V, "opacity arriving at P, then leaving the ray origin"),
     NCOMPS,
     TIME,
     DTIME,
     scoped(
-        ro(
-            "L",
-            Type::VECTOR,
-            V,
-            "direction toward the light, not normalized",
-        ),
+        ro("L", Type::VECTOR, V, "direction toward the light, not normalized"),
         GlobalScope::Illuminance,
     ),
-    scoped(
-        ro("Cl", Type::COLOR, V, "light color"),
-        GlobalScope::Illuminance,
-    ),
-    scoped(
-        ro("Ol", Type::COLOR, V, "light opacity"),
-        GlobalScope::Illuminance,
-    ),
+    scoped(ro("Cl", Type::COLOR, V, "light color"), GlobalScope::Illuminance),
+    scoped(ro("Ol", Type::COLOR, V, "light opacity"), GlobalScope::Illuminance),
 ];
 
 static DISPLACEMENT: &[Global] = &[
@@ -274,10 +220,7 @@ pub fn globals(kind: ShaderKind) -> &'static [Global] {
 
 /// Looks up a global (or a predefined constant) by name in a shader type.
 pub fn global(kind: ShaderKind, name: &str) -> Option<&'static Global> {
-    globals(kind)
-        .iter()
-        .chain(CONSTANTS)
-        .find(|g| g.name == name)
+    globals(kind).iter().chain(CONSTANTS).find(|g| g.name == name)
 }
 
 /// Whether `name` is a global of some shader type (for "not available in this shader type"

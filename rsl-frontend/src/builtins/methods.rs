@@ -22,30 +22,15 @@ const fn m(
     role: Option<ShaderKind>,
     runs: &'static str,
 ) -> StandardMethod {
-    StandardMethod {
-        name,
-        signature,
-        role,
-        runs,
-    }
+    StandardMethod { name, signature, role, runs }
 }
 
 /// Every standard method, in the order the renderer calls them. `volume` serves the
 /// atmosphere, interior and exterior roles; lighting methods run instead of `surface` when a
 /// class has them (prelighting -> lighting -> postlighting).
 pub static METHODS: &[StandardMethod] = &[
-    m(
-        "construct",
-        "void construct()",
-        None,
-        "once per shader instance, before anything else",
-    ),
-    m(
-        "begin",
-        "void begin()",
-        None,
-        "once per grid, before the other methods",
-    ),
+    m("construct", "void construct()", None, "once per shader instance, before anything else"),
+    m("begin", "void begin()", None, "once per grid, before the other methods"),
     m(
         "displacement",
         "void displacement(output point P, output normal N)",

@@ -87,16 +87,12 @@ impl Match<'_, Builtin> {
         if b.props.class_from_context {
             return context.unwrap_or(Class::Varying);
         }
-        let args = self
-            .args
+        let args = self.args.iter().zip(arg_classes).filter(|(a, _)| !a.output).map(|(_, c)| *c);
+        let reads = b
+            .props
+            .reads
             .iter()
-            .zip(arg_classes)
-            .filter(|(a, _)| !a.output)
-            .map(|(_, c)| *c);
-        let reads = b.props.reads.iter().map(|name| {
-            kind.and_then(|k| global(k, name))
-                .map_or(Class::Varying, |g| g.class)
-        });
+            .map(|name| kind.and_then(|k| global(k, name)).map_or(Class::Varying, |g| g.class));
         Class::join_all(args.chain(reads))
     }
 }
@@ -138,11 +134,9 @@ impl Builtins {
             };
             for text in expanded {
                 match parse_signature(&text) {
-                    Ok(sig) => entries.push(Builtin {
-                        sig,
-                        category: group.category,
-                        props: group.props,
-                    }),
+                    Ok(sig) => {
+                        entries.push(Builtin { sig, category: group.category, props: group.props })
+                    }
                     Err(e) => errors.push(format!("{text:?}: {e}")),
                 }
             }
@@ -158,12 +152,7 @@ impl Builtins {
                 Err(e) => errors.push(format!("method {:?}: {e}", m.signature)),
             }
         }
-        Builtins {
-            entries,
-            by_name,
-            methods,
-            errors,
-        }
+        Builtins { entries, by_name, methods, errors }
     }
 
     /// Every entry, in table order.

@@ -136,9 +136,9 @@ impl Support {
         match self {
             Support::Supported => None,
             Support::NotYet(what) => Some(format!("`{name}` is not supported yet: {what}")),
-            Support::RendererSpecific(renderer) => Some(format!(
-                "renderer-specific function `{name}` ({renderer}) is not supported"
-            )),
+            Support::RendererSpecific(renderer) => {
+                Some(format!("renderer-specific function `{name}` ({renderer}) is not supported"))
+            }
             Support::Obsolete(why) => Some(format!("`{name}` is obsolete: {why}")),
         }
     }
@@ -213,17 +213,11 @@ impl Props {
     };
 
     pub const fn derivatives(self) -> Props {
-        Props {
-            derivatives: true,
-            ..self
-        }
+        Props { derivatives: true, ..self }
     }
 
     pub const fn lights(self) -> Props {
-        Props {
-            lights: true,
-            ..self
-        }
+        Props { lights: true, ..self }
     }
 
     pub const fn kinds(self, kinds: Kinds) -> Props {
@@ -231,10 +225,7 @@ impl Props {
     }
 
     pub const fn in_illuminance(self) -> Props {
-        Props {
-            context: CallContext::Illuminance,
-            ..self
-        }
+        Props { context: CallContext::Illuminance, ..self }
     }
 
     pub const fn reads(self, reads: &'static [&'static str]) -> Props {
@@ -242,38 +233,23 @@ impl Props {
     }
 
     pub const fn class_from_context(self) -> Props {
-        Props {
-            class_from_context: true,
-            ..self
-        }
+        Props { class_from_context: true, ..self }
     }
 
     pub const fn not_yet(self, what: &'static str) -> Props {
-        Props {
-            support: Support::NotYet(what),
-            ..self
-        }
+        Props { support: Support::NotYet(what), ..self }
     }
 
     pub const fn renderer(self, renderer: &'static str) -> Props {
-        Props {
-            support: Support::RendererSpecific(renderer),
-            ..self
-        }
+        Props { support: Support::RendererSpecific(renderer), ..self }
     }
 
     pub const fn obsolete(self, why: &'static str) -> Props {
-        Props {
-            support: Support::Obsolete(why),
-            ..self
-        }
+        Props { support: Support::Obsolete(why), ..self }
     }
 
     pub const fn named_params(self, named_params: &'static [NamedParam]) -> Props {
-        Props {
-            named_params,
-            ..self
-        }
+        Props { named_params, ..self }
     }
 
     pub const fn note(self, note: &'static str) -> Props {
@@ -333,9 +309,7 @@ mod tests {
     fn support_messages() {
         assert_eq!(Support::Supported.message("sin"), None);
         assert_eq!(
-            Support::RendererSpecific("PRMan")
-                .message("rayinfo")
-                .unwrap(),
+            Support::RendererSpecific("PRMan").message("rayinfo").unwrap(),
             "renderer-specific function `rayinfo` (PRMan) is not supported"
         );
         assert!(
@@ -352,9 +326,6 @@ mod tests {
         assert!(p.derivatives && !p.lights);
         assert_eq!(p.reads, &["du"]);
         assert_eq!(p.context, CallContext::Illuminance);
-        assert_eq!(
-            p.remarks(),
-            ["needs derivatives", "inside illuminance only", "reads du"]
-        );
+        assert_eq!(p.remarks(), ["needs derivatives", "inside illuminance only", "reads du"]);
     }
 }

@@ -126,10 +126,7 @@ pub fn resolve<'a, C: Candidate>(
     for &c in candidates {
         match match_candidate(c, args, expected) {
             Ok(m) => viable.push(m),
-            Err(reason) => rejected.push(Rejection {
-                candidate: c,
-                reason,
-            }),
+            Err(reason) => rejected.push(Rejection { candidate: c, reason }),
         }
     }
     if viable.is_empty() {
@@ -150,10 +147,7 @@ pub fn resolve<'a, C: Candidate>(
     }
 
     let first = best[0].candidate.signature();
-    if best
-        .iter()
-        .all(|m| same_shape(first, m.candidate.signature()))
-    {
+    if best.iter().all(|m| same_shape(first, m.candidate.signature())) {
         let mut m = best.into_iter().next().expect("non-empty");
         m.by_default = true;
         Resolution::Found(m)
@@ -184,11 +178,7 @@ fn min_by_key_all<T, K: Ord>(items: Vec<T>, key: impl Fn(&T) -> K) -> Vec<T> {
         return items;
     };
     let keep: Vec<bool> = keys.iter().map(|k| k == min).collect();
-    items
-        .into_iter()
-        .zip(keep)
-        .filter_map(|(item, k)| k.then_some(item))
-        .collect()
+    items.into_iter().zip(keep).filter_map(|(item, k)| k.then_some(item)).collect()
 }
 
 /// Two signatures that differ at most in their result type and in which point-like type
@@ -223,18 +213,10 @@ pub fn match_candidate<'a, C: Candidate>(
     let plural = |k: usize| if k == 1 { "" } else { "s" };
     match sig.rest {
         Rest::None if args.len() != n => {
-            return Err(format!(
-                "expects {n} argument{}, got {}",
-                plural(n),
-                args.len()
-            ));
+            return Err(format!("expects {n} argument{}, got {}", plural(n), args.len()));
         }
         _ if args.len() < n => {
-            return Err(format!(
-                "expects at least {n} argument{}, got {}",
-                plural(n),
-                args.len()
-            ));
+            return Err(format!("expects at least {n} argument{}, got {}", plural(n), args.len()));
         }
         Rest::Params if (args.len() - n) % 2 != 0 => {
             return Err(format!(
@@ -296,12 +278,7 @@ pub fn match_candidate<'a, C: Candidate>(
         // Only entries with an unknown signature (renderer-specific, rejected by name).
         SigType::Any => expected.unwrap_or(Type::FLOAT),
     };
-    Ok(Match {
-        candidate,
-        args: out,
-        result,
-        by_default: false,
-    })
+    Ok(Match { candidate, args: out, result, by_default: false })
 }
 
 fn match_param(
@@ -364,9 +341,9 @@ fn match_type(
 fn convert_to(arg: Type, want: Type, output: bool) -> Result<(Type, Conversion), String> {
     match convert(arg, want) {
         Some(c @ (Conversion::Exact | Conversion::PointLike)) => Ok((want, c)),
-        Some(_) if output => Err(format!(
-            "an output argument must be a {want} variable, not {arg}"
-        )),
+        Some(_) if output => {
+            Err(format!("an output argument must be a {want} variable, not {arg}"))
+        }
         Some(c) => Ok((want, c)),
         None => Err(conversion_error(arg, want)),
     }

@@ -321,10 +321,7 @@ impl Parser {
 
 /// Parses one signature of the notation described in the module documentation.
 pub fn parse_signature(text: &str) -> Result<Signature, String> {
-    let mut p = Parser {
-        toks: tokenize(text)?,
-        pos: 0,
-    };
+    let mut p = Parser { toks: tokenize(text)?, pos: 0 };
     let ret_class = if p.eat_word("uniform") {
         Some(Class::Uniform)
     } else if p.eat_word("varying") {
@@ -373,13 +370,7 @@ pub fn parse_signature(text: &str) -> Result<Signature, String> {
                     if resizable && !ty.is_array() {
                         return Err(format!("'resizable' parameter {pname} is not an array"));
                     }
-                    params.push(SigParam {
-                        name: pname,
-                        ty,
-                        output,
-                        uniform,
-                        resizable,
-                    });
+                    params.push(SigParam { name: pname, ty, output, uniform, resizable });
                 }
             }
             if p.eat_punct(')') {
@@ -393,13 +384,7 @@ pub fn parse_signature(text: &str) -> Result<Signature, String> {
     if let Some(t) = p.peek() {
         return Err(format!("unexpected {t:?} after the parameter list"));
     }
-    Ok(Signature {
-        name,
-        ret,
-        ret_class,
-        params,
-        rest,
-    })
+    Ok(Signature { name, ret, ret_class, params, rest })
 }
 
 #[cfg(test)]
@@ -414,10 +399,7 @@ mod tests {
         assert_eq!(s.ret, SigType::Type(Type::FLOAT));
         assert_eq!(s.params.len(), 3);
         assert!(s.params[0].uniform && !s.params[0].output);
-        assert_eq!(
-            s.params[2].ty,
-            SigType::Type(Type::Array(BaseType::Float, ArrayLen::Unsized))
-        );
+        assert_eq!(s.params[2].ty, SigType::Type(Type::Array(BaseType::Float, ArrayLen::Unsized)));
         assert_eq!(s.rest, Rest::None);
 
         let s = parse_signature("string concat(string a; string b; string ...)").unwrap();
@@ -426,10 +408,7 @@ mod tests {
 
         let s = parse_signature("uniform shader[] getlights(...params)").unwrap();
         assert_eq!(s.ret_class, Some(Class::Uniform));
-        assert_eq!(
-            s.ret,
-            SigType::Type(Type::Array(BaseType::Shader, ArrayLen::Unsized))
-        );
+        assert_eq!(s.ret, SigType::Type(Type::Array(BaseType::Shader, ArrayLen::Unsized)));
         assert_eq!(s.rest, Rest::Params);
 
         let s = parse_signature("T pop(output resizable T a[])").unwrap();

@@ -29,12 +29,7 @@ pub(crate) struct Group {
 }
 
 const fn g(category: Category, props: Props, sigs: &'static [&'static str]) -> Group {
-    Group {
-        category,
-        props,
-        each: &[],
-        sigs,
-    }
+    Group { category, props, each: &[], sigs }
 }
 
 const fn each(
@@ -43,12 +38,7 @@ const fn each(
     each: &'static [&'static str],
     sigs: &'static [&'static str],
 ) -> Group {
-    Group {
-        category,
-        props,
-        each,
-        sigs,
-    }
+    Group { category, props, each, sigs }
 }
 
 use Category::*;
@@ -184,12 +174,7 @@ pub(crate) static GROUPS: &[Group] = &[
             "$ cellnoise(point p, float t)",
         ],
     ),
-    each(
-        Noise,
-        PURE.class_from_context(),
-        &["float", "color", "point"],
-        &["$ random()"],
-    ),
+    each(Noise, PURE.class_from_context(), &["float", "color", "point"], &["$ random()"]),
     // ---------------------------------------------------------------- geometry
     each(
         Geometry,
@@ -208,17 +193,9 @@ pub(crate) static GROUPS: &[Group] = &[
         Geometry,
         PURE.note("Pixie extension"),
         POINT_LIKE,
-        &[
-            "float comp($ p, float index)",
-            "void setcomp(output $ p, float index, float value)",
-        ],
+        &["float comp($ p, float index)", "void setcomp(output $ p, float index, float value)"],
     ),
-    each(
-        Geometry,
-        PURE,
-        &["vector", "point", "normal"],
-        &["$ normalize($ v)"],
-    ),
+    each(Geometry, PURE, &["vector", "point", "normal"], &["$ normalize($ v)"]),
     g(
         Geometry,
         PURE,
@@ -236,21 +213,9 @@ pub(crate) static GROUPS: &[Group] = &[
             "float depth(point p)",
         ],
     ),
-    g(
-        Geometry,
-        PURE.reads(&["Ng"]),
-        &["vector faceforward(vector N, vector I)"],
-    ),
-    g(
-        Geometry,
-        DUV,
-        &["float area(point p)", "normal calculatenormal(point p)"],
-    ),
-    g(
-        Geometry,
-        PRMAN,
-        &["float area(point p, uniform string strategy)"],
-    ),
+    g(Geometry, PURE.reads(&["Ng"]), &["vector faceforward(vector N, vector I)"]),
+    g(Geometry, DUV, &["float area(point p)", "normal calculatenormal(point p)"]),
+    g(Geometry, PRMAN, &["float area(point p, uniform string strategy)"]),
     // ---------------------------------------------------------------- coordinate transforms
     each(
         Transform,
@@ -378,14 +343,7 @@ pub(crate) static GROUPS: &[Group] = &[
         ],
     ),
     // ---------------------------------------------------------------- arrays
-    g(
-        Array,
-        PURE,
-        &[
-            "uniform float arraylength(T a[])",
-            "uniform float capacity(T a[])",
-        ],
-    ),
+    g(Array, PURE, &["uniform float arraylength(T a[])", "uniform float capacity(T a[])"]),
     g(
         Array,
         PURE.note("RSL 2.0; exact result types unverified"),
@@ -407,11 +365,7 @@ pub(crate) static GROUPS: &[Group] = &[
             "varying color phong(normal N, vector V, float size)",
         ],
     ),
-    g(
-        Lighting,
-        PURE,
-        &["color specularbrdf(vector L, normal N, vector V, float roughness)"],
-    ),
+    g(Lighting, PURE, &["color specularbrdf(vector L, normal N, vector V, float roughness)"]),
     // ---------------------------------------------------------------- texture mapping
     each(
         Texture,
@@ -439,11 +393,7 @@ pub(crate) static GROUPS: &[Group] = &[
              ...params)",
         ],
     ),
-    g(
-        Texture,
-        SHADOW.derivatives(),
-        &["float shadow(uniform string name, point P, ...params)"],
-    ),
+    g(Texture, SHADOW.derivatives(), &["float shadow(uniform string name, point P, ...params)"]),
     g(
         Texture,
         SHADOW,
@@ -452,10 +402,8 @@ pub(crate) static GROUPS: &[Group] = &[
     g(
         Texture,
         PURE.not_yet(TEX_TODO),
-        &[
-            "uniform float textureinfo(uniform string name, uniform string dataname, \
-           output any value)",
-        ],
+        &["uniform float textureinfo(uniform string name, uniform string dataname, \
+           output any value)"],
     ),
     g(
         Texture,
@@ -529,18 +477,9 @@ pub(crate) static GROUPS: &[Group] = &[
             "any rayserver(any ...)",
         ],
     ),
-    g(
-        RayTracing,
-        PURE.renderer("Pixie"),
-        &["any raydepth(any ...)", "any raylabel(any ...)"],
-    ),
+    g(RayTracing, PURE.renderer("Pixie"), &["any raydepth(any ...)", "any raylabel(any ...)"]),
     // ---------------------------------------------------------------- baking
-    each(
-        Baking,
-        PRMAN,
-        MATH_TYPES,
-        &["void bake(uniform string file, float s, float t, $ value)"],
-    ),
+    each(Baking, PRMAN, MATH_TYPES, &["void bake(uniform string file, float s, float t, $ value)"]),
     g(
         Baking,
         PRMAN,
@@ -564,9 +503,6 @@ pub(crate) static GROUPS: &[Group] = &[
     g(
         CoShader,
         PURE.named_params(CATEGORY_PARAM),
-        &[
-            "uniform shader[] getshaders(...params)",
-            "uniform shader[] getlights(...params)",
-        ],
+        &["uniform shader[] getshaders(...params)", "uniform shader[] getlights(...params)"],
     ),
 ];

@@ -163,14 +163,26 @@ pub enum Place {
 #[derive(Clone, Debug, PartialEq)]
 pub enum Stmt {
     /// `place = value` (value already of the place's type; compound assignments are expanded).
-    Assign { place: Place, value: ExprId, span: Span },
+    Assign {
+        place: Place,
+        value: ExprId,
+        span: Span,
+    },
     /// A call kept for its effect (printf, setcomp, resize, message passing, ...).
     Eval(ExprId),
     /// `cond`'s class says whether this is uniform control flow or a lane mask.
-    If { cond: ExprId, then: Block, else_: Block },
+    If {
+        cond: ExprId,
+        then: Block,
+        else_: Block,
+    },
     /// `while (cond) { body; step }`; `continue` goes to `step`. A `for` loop's init is the
     /// statement before it.
-    Loop { cond: ExprId, body: Block, step: Block },
+    Loop {
+        cond: ExprId,
+        body: Block,
+        step: Block,
+    },
     /// Leave the n-th enclosing loop (1 = innermost). Regions are not counted.
     Break(u32),
     /// Continue the n-th enclosing loop.
@@ -183,9 +195,16 @@ pub enum Stmt {
     Return(Option<ExprId>),
     Illuminance(Illuminance),
     /// `illuminate(position [, axis, angle]) body` in a light.
-    Illuminate { position: ExprId, cone: Option<(ExprId, ExprId)>, body: Block },
+    Illuminate {
+        position: ExprId,
+        cone: Option<(ExprId, ExprId)>,
+        body: Block,
+    },
     /// `solar([axis, angle]) body` in a light.
-    Solar { cone: Option<(ExprId, ExprId)>, body: Block },
+    Solar {
+        cone: Option<(ExprId, ExprId)>,
+        body: Block,
+    },
     Gather(Box<Gather>),
 }
 
@@ -270,18 +289,36 @@ pub enum ExprKind {
     /// point-likes, uniform to varying happens implicitly by class and is not a Convert).
     Convert(ExprId),
     /// A space conversion of a constructor: `point "world" p` and friends.
-    InSpace { space: String, expr: ExprId },
+    InSpace {
+        space: String,
+        expr: ExprId,
+    },
     Unary(UnaryOp, ExprId),
     Binary(BinaryOp, ExprId, ExprId),
     /// `cond ? a : b` where neither side has effects (both may be evaluated).
-    Select { cond: ExprId, then: ExprId, else_: ExprId },
+    Select {
+        cond: ExprId,
+        then: ExprId,
+        else_: ExprId,
+    },
     /// One builtin signature. `barrier` is set for calls that need neighbouring points
     /// (Du, Dv, Deriv, calculatenormal, area, derivative-filtered calls).
-    Builtin { builtin: BuiltinRef, args: Vec<Arg>, barrier: bool },
+    Builtin {
+        builtin: BuiltinRef,
+        args: Vec<Arg>,
+        barrier: bool,
+    },
     /// `handle->name` on a co-shader.
-    Member { base: ExprId, name: String },
+    Member {
+        base: ExprId,
+        name: String,
+    },
     /// `handle->method(args)` on a co-shader.
-    MethodCall { base: ExprId, method: String, args: Vec<Arg> },
+    MethodCall {
+        base: ExprId,
+        method: String,
+        args: Vec<Arg>,
+    },
     This,
 }
 

@@ -166,24 +166,12 @@ mod tests {
     #[test]
     fn base_conversions() {
         assert_eq!(convert(Type::FLOAT, Type::FLOAT), Some(Conversion::Exact));
-        for t in [
-            Type::COLOR,
-            Type::POINT,
-            Type::VECTOR,
-            Type::NORMAL,
-            Type::MATRIX,
-        ] {
+        for t in [Type::COLOR, Type::POINT, Type::VECTOR, Type::NORMAL, Type::MATRIX] {
             assert_eq!(convert(Type::FLOAT, t), Some(Conversion::Promote), "{t}");
             assert_eq!(convert(t, Type::FLOAT), None, "{t}");
         }
-        assert_eq!(
-            convert(Type::POINT, Type::NORMAL),
-            Some(Conversion::PointLike)
-        );
-        assert_eq!(
-            convert(Type::NORMAL, Type::VECTOR),
-            Some(Conversion::PointLike)
-        );
+        assert_eq!(convert(Type::POINT, Type::NORMAL), Some(Conversion::PointLike));
+        assert_eq!(convert(Type::NORMAL, Type::VECTOR), Some(Conversion::PointLike));
         assert_eq!(convert(Type::COLOR, Type::POINT), None);
         assert_eq!(convert(Type::VECTOR, Type::COLOR), None);
         assert_eq!(convert(Type::STRING, Type::FLOAT), None);
@@ -205,10 +193,7 @@ mod tests {
         assert_eq!(convert(Type::Triple, Type::NORMAL), Some(Conversion::Tuple));
         assert_eq!(convert(Type::Triple, Type::FLOAT), None);
         assert_eq!(convert(Type::Triple, Type::MATRIX), None);
-        assert_eq!(
-            convert(Type::Tuple16, Type::MATRIX),
-            Some(Conversion::Tuple)
-        );
+        assert_eq!(convert(Type::Tuple16, Type::MATRIX), Some(Conversion::Tuple));
         assert_eq!(convert(Type::Tuple16, Type::POINT), None);
     }
 

@@ -86,10 +86,7 @@ impl std::error::Error for OpError {}
 
 fn binary_error(op: BinaryOp, lhs: Type, rhs: Type, why: &str) -> OpError {
     OpError {
-        message: format!(
-            "invalid operands to '{}': {lhs} and {rhs} ({why})",
-            op.symbol()
-        ),
+        message: format!("invalid operands to '{}': {lhs} and {rhs} ({why})", op.symbol()),
         help: None,
     }
 }
@@ -105,34 +102,17 @@ pub fn result_class(lhs: Class, rhs: Class) -> Class {
 }
 
 fn ok(result: Type, lhs: Type, rhs: Type) -> Result<BinaryTyping, OpError> {
-    Ok(BinaryTyping {
-        result,
-        lhs,
-        rhs,
-        relation: false,
-        note: None,
-    })
+    Ok(BinaryTyping { result, lhs, rhs, relation: false, note: None })
 }
 
 fn relation(lhs: Type, rhs: Type) -> Result<BinaryTyping, OpError> {
-    Ok(BinaryTyping {
-        result: Type::FLOAT,
-        lhs,
-        rhs,
-        relation: true,
-        note: None,
-    })
+    Ok(BinaryTyping { result: Type::FLOAT, lhs, rhs, relation: true, note: None })
 }
 
 /// Types a binary operator.
 pub fn binary(op: BinaryOp, lhs: Type, rhs: Type) -> Result<BinaryTyping, OpError> {
     if lhs.is_void() || rhs.is_void() {
-        return Err(binary_error(
-            op,
-            lhs,
-            rhs,
-            "a void function call has no value",
-        ));
+        return Err(binary_error(op, lhs, rhs, "a void function call has no value"));
     }
     if lhs.is_array() || rhs.is_array() {
         let why = match op {
@@ -184,18 +164,11 @@ fn arithmetic(op: BinaryOp, lhs: Type, rhs: Type) -> Result<BinaryTyping, OpErro
     match (kind(lhs), kind(rhs)) {
         (String, _) | (_, String) => {
             let e = binary_error(op, lhs, rhs, "strings have no arithmetic");
-            Err(if op == BinaryOp::Add {
-                with_help(e, "use concat() to join strings")
-            } else {
-                e
-            })
+            Err(if op == BinaryOp::Add { with_help(e, "use concat() to join strings") } else { e })
         }
-        (Shader, _) | (_, Shader) => Err(binary_error(
-            op,
-            lhs,
-            rhs,
-            "shader handles have no arithmetic",
-        )),
+        (Shader, _) | (_, Shader) => {
+            Err(binary_error(op, lhs, rhs, "shader handles have no arithmetic"))
+        }
         (Float, Float) => ok(Type::FLOAT, lhs, rhs),
         (Matrix | Tuple16, _) | (_, Matrix | Tuple16) if additive => Err(with_help(
             binary_error(op, lhs, rhs, "matrices can only be multiplied and divided"),
@@ -209,39 +182,25 @@ fn arithmetic(op: BinaryOp, lhs: Type, rhs: Type) -> Result<BinaryTyping, OpErro
             ok(Type::Tuple16, Type::Tuple16, Type::Tuple16)
         }
         (Matrix | Tuple16, _) | (_, Matrix | Tuple16) => Err(with_help(
-            binary_error(
-                op,
-                lhs,
-                rhs,
-                "a matrix only combines with a float or a matrix",
-            ),
+            binary_error(op, lhs, rhs, "a matrix only combines with a float or a matrix"),
             "use transform(), vtransform() or ntransform() to apply a matrix to a point",
         )),
         (Float, _) => ok(rhs, rhs, rhs),
         (_, Float) => ok(lhs, lhs, lhs),
         (Color, Color) => ok(Type::COLOR, lhs, rhs),
-        (Color, PointLike(_)) | (PointLike(_), Color) => Err(binary_error(
-            op,
-            lhs,
-            rhs,
-            "colors and point-like values do not mix",
-        )),
+        (Color, PointLike(_)) | (PointLike(_), Color) => {
+            Err(binary_error(op, lhs, rhs, "colors and point-like values do not mix"))
+        }
         (Color, Triple) | (Triple, Color) => ok(Type::COLOR, Type::COLOR, Type::COLOR),
         (Triple, Triple) => ok(Type::Triple, Type::Triple, Type::Triple),
         (PointLike(a), PointLike(b)) => point_arithmetic(op, a, b),
         (PointLike(a), Triple) => {
             let as_type = triple_beside_point_like(op, a, true);
-            point_arithmetic(op, a, as_type).map(|t| BinaryTyping {
-                rhs: as_type.into(),
-                ..t
-            })
+            point_arithmetic(op, a, as_type).map(|t| BinaryTyping { rhs: as_type.into(), ..t })
         }
         (Triple, PointLike(b)) => {
             let as_type = triple_beside_point_like(op, b, false);
-            point_arithmetic(op, as_type, b).map(|t| BinaryTyping {
-                lhs: as_type.into(),
-                ..t
-            })
+            point_arithmetic(op, as_type, b).map(|t| BinaryTyping { lhs: as_type.into(), ..t })
         }
     }
 }
@@ -264,10 +223,9 @@ fn point_arithmetic(op: BinaryOp, a: BaseType, b: BaseType) -> Result<BinaryTypi
     let (lhs, rhs) = (Type::Base(a), Type::Base(b));
     let either_point = a == Point || b == Point;
     match op {
-        BinaryOp::Add if a == Point && b == Point => Ok(BinaryTyping {
-            note: Some(OpNote::AddingPoints),
-            ..ok(Type::POINT, lhs, rhs)?
-        }),
+        BinaryOp::Add if a == Point && b == Point => {
+            Ok(BinaryTyping { note: Some(OpNote::AddingPoints), ..ok(Type::POINT, lhs, rhs)? })
+        }
         BinaryOp::Sub if a == Point && b == Point => ok(Type::VECTOR, lhs, rhs),
         _ if either_point => ok(Type::POINT, lhs, rhs),
         _ => ok(lhs, lhs, rhs),
@@ -291,12 +249,9 @@ fn dot(lhs: Type, rhs: Type) -> Result<BinaryTyping, OpError> {
             binary_error(op, lhs, rhs, "'.' is the dot product of vectors or colors"),
             "multiply floats with '*'",
         )),
-        (Color, PointLike(_)) | (PointLike(_), Color) => Err(binary_error(
-            op,
-            lhs,
-            rhs,
-            "colors and point-like values do not mix",
-        )),
+        (Color, PointLike(_)) | (PointLike(_), Color) => {
+            Err(binary_error(op, lhs, rhs, "colors and point-like values do not mix"))
+        }
         _ => Err(binary_error(
             op,
             lhs,
@@ -317,39 +272,23 @@ fn cross(lhs: Type, rhs: Type) -> Result<BinaryTyping, OpError> {
         (PointLike(_), Triple) => ok(lhs, lhs, lhs),
         (Triple, PointLike(_)) => ok(rhs, rhs, rhs),
         (Triple, Triple) => ok(Type::Triple, Type::Triple, Type::Triple),
-        (Color, _) | (_, Color) => Err(binary_error(
-            op,
-            lhs,
-            rhs,
-            "the cross product is not defined on colors",
-        )),
+        (Color, _) | (_, Color) => {
+            Err(binary_error(op, lhs, rhs, "the cross product is not defined on colors"))
+        }
         (Float, _) | (_, Float) => Err(with_help(
-            binary_error(
-                op,
-                lhs,
-                rhs,
-                "'^' is the cross product of two point-like values",
-            ),
+            binary_error(op, lhs, rhs, "'^' is the cross product of two point-like values"),
             "'^' is not a power or xor in RSL: use pow(x, y) for powers",
         )),
-        _ => Err(binary_error(
-            op,
-            lhs,
-            rhs,
-            "'^' is the cross product of two point-like values",
-        )),
+        _ => Err(binary_error(op, lhs, rhs, "'^' is the cross product of two point-like values")),
     }
 }
 
 fn ordering(op: BinaryOp, lhs: Type, rhs: Type) -> Result<BinaryTyping, OpError> {
     match (kind(lhs), kind(rhs)) {
         (Kind::Float, Kind::Float) => relation(lhs, rhs),
-        (Kind::String, _) | (_, Kind::String) => Err(binary_error(
-            op,
-            lhs,
-            rhs,
-            "strings can only be compared with == and !=",
-        )),
+        (Kind::String, _) | (_, Kind::String) => {
+            Err(binary_error(op, lhs, rhs, "strings can only be compared with == and !="))
+        }
         _ => Err(with_help(
             binary_error(op, lhs, rhs, "only floats can be ordered"),
             "compare components (xcomp, comp) or lengths instead",
@@ -373,18 +312,12 @@ fn equality(op: BinaryOp, lhs: Type, rhs: Type) -> Result<BinaryTyping, OpError>
         (PointLike(_), PointLike(_)) => relation(lhs, rhs),
         (Float, Color | PointLike(_) | Matrix) => relation(rhs, rhs),
         (Color | PointLike(_) | Matrix, Float) => relation(lhs, lhs),
-        (Color, PointLike(_)) | (PointLike(_), Color) => Err(binary_error(
-            op,
-            lhs,
-            rhs,
-            "colors and point-like values cannot be compared",
-        )),
-        (String, _) | (_, String) => Err(binary_error(
-            op,
-            lhs,
-            rhs,
-            "a string can only be compared with a string",
-        )),
+        (Color, PointLike(_)) | (PointLike(_), Color) => {
+            Err(binary_error(op, lhs, rhs, "colors and point-like values cannot be compared"))
+        }
+        (String, _) | (_, String) => {
+            Err(binary_error(op, lhs, rhs, "a string can only be compared with a string"))
+        }
         (Shader, _) | (_, Shader) => Err(binary_error(
             op,
             lhs,
@@ -399,12 +332,7 @@ fn logical(op: BinaryOp, lhs: Type, rhs: Type) -> Result<BinaryTyping, OpError> 
     if lhs.is_float() && rhs.is_float() {
         relation(lhs, rhs)
     } else {
-        Err(binary_error(
-            op,
-            lhs,
-            rhs,
-            "logical operators take relations or floats",
-        ))
+        Err(binary_error(op, lhs, rhs, "logical operators take relations or floats"))
     }
 }
 
@@ -422,27 +350,19 @@ pub fn unary(op: UnaryOp, operand: Type) -> Result<UnaryTyping, OpError> {
     };
     match op {
         UnaryOp::Neg => match operand {
-            Type::Base(b) if b.is_numeric() => Ok(UnaryTyping {
-                result: operand,
-                operand,
-                relation: false,
-            }),
-            Type::Triple | Type::Tuple16 => Ok(UnaryTyping {
-                result: operand,
-                operand,
-                relation: false,
-            }),
+            Type::Base(b) if b.is_numeric() => {
+                Ok(UnaryTyping { result: operand, operand, relation: false })
+            }
+            Type::Triple | Type::Tuple16 => {
+                Ok(UnaryTyping { result: operand, operand, relation: false })
+            }
             Type::Void => Err(bad("a void function call has no value")),
             Type::Array(..) => Err(bad("arrays cannot be used as whole values; index them")),
             Type::Base(_) => Err(bad("only numeric values can be negated")),
         },
         UnaryOp::Not => {
             if operand.is_float() {
-                Ok(UnaryTyping {
-                    result: Type::FLOAT,
-                    operand,
-                    relation: true,
-                })
+                Ok(UnaryTyping { result: Type::FLOAT, operand, relation: true })
             } else {
                 Err(bad("'!' takes a relation or a float"))
             }
@@ -471,10 +391,7 @@ pub fn assign(op: AssignOp, target: Type, value: Type) -> Result<AssignTyping, O
     };
     let Some(bin) = bin else {
         return match convert(value, target) {
-            Some(store) => Ok(AssignTyping {
-                operation: None,
-                store,
-            }),
+            Some(store) => Ok(AssignTyping { operation: None, store }),
             None => Err(OpError {
                 message: format!(
                     "cannot assign {value} to {target}: {}",
@@ -486,10 +403,7 @@ pub fn assign(op: AssignOp, target: Type, value: Type) -> Result<AssignTyping, O
     };
     let operation = binary(bin, target, value)?;
     match convert(operation.result, target) {
-        Some(store) => Ok(AssignTyping {
-            operation: Some(operation),
-            store,
-        }),
+        Some(store) => Ok(AssignTyping { operation: Some(operation), store }),
         None => Err(OpError {
             message: format!(
                 "'{}' cannot store into {target}: {target} {} {value} gives {}",

@@ -150,9 +150,20 @@ pub enum StmtKind {
     Expr(Expr),
     /// A local declaration with its initializer (converted to the variable's type).
     Decl(VarInit),
-    If { arms: Vec<(Expr, Block)>, else_body: Option<Block> },
-    While { cond: Expr, body: Block },
-    For { init: Option<Expr>, cond: Option<Expr>, step: Option<Expr>, body: Block },
+    If {
+        arms: Vec<(Expr, Block)>,
+        else_body: Option<Block>,
+    },
+    While {
+        cond: Expr,
+        body: Block,
+    },
+    For {
+        init: Option<Expr>,
+        cond: Option<Expr>,
+        step: Option<Expr>,
+        body: Block,
+    },
     /// Leave this many enclosing loops (>= 1, checked).
     Break(u32),
     Continue(u32),
@@ -165,8 +176,15 @@ pub enum StmtKind {
         messages: Vec<Message>,
         body: Block,
     },
-    Illuminate { position: Expr, cone: Option<(Expr, Expr)>, body: Block },
-    Solar { cone: Option<(Expr, Expr)>, body: Block },
+    Illuminate {
+        position: Expr,
+        cone: Option<(Expr, Expr)>,
+        body: Block,
+    },
+    Solar {
+        cone: Option<(Expr, Expr)>,
+        body: Block,
+    },
     Gather {
         category: Expr,
         position: Expr,
@@ -208,25 +226,62 @@ pub enum ExprKind {
     Convert(Box<Expr>),
     /// `point "world" p` (transform from the space to current), `vector/normal "s" v`,
     /// `matrix "s" m` (current->s times m), `color "hsv" c` (to rgb).
-    InSpace { space: String, expr: Box<Expr> },
-    Unary { op: UnaryOp, expr: Box<Expr> },
-    Binary { op: BinaryOp, lhs: Box<Expr>, rhs: Box<Expr> },
-    Ternary { cond: Box<Expr>, then: Box<Expr>, else_: Box<Expr> },
+    InSpace {
+        space: String,
+        expr: Box<Expr>,
+    },
+    Unary {
+        op: UnaryOp,
+        expr: Box<Expr>,
+    },
+    Binary {
+        op: BinaryOp,
+        lhs: Box<Expr>,
+        rhs: Box<Expr>,
+    },
+    Ternary {
+        cond: Box<Expr>,
+        then: Box<Expr>,
+        else_: Box<Expr>,
+    },
     /// `target op= value`; `value` is already of the target's type. The value of the
     /// expression is the new value of the target.
-    Assign { op: AssignOp, target: Box<Expr>, value: Box<Expr> },
+    Assign {
+        op: AssignOp,
+        target: Box<Expr>,
+        value: Box<Expr>,
+    },
     /// A call of a user function (inlined by lowering). Arguments for `output` parameters are
     /// places (Var or Index expressions).
-    Call { func: FuncId, args: Vec<Expr> },
-    Builtin { builtin: BuiltinRef, args: Vec<Expr> },
+    Call {
+        func: FuncId,
+        args: Vec<Expr>,
+    },
+    Builtin {
+        builtin: BuiltinRef,
+        args: Vec<Expr>,
+    },
     /// `base[index]` on an array (the index is a float, floored at run time).
-    Index { base: Box<Expr>, index: Box<Expr> },
+    Index {
+        base: Box<Expr>,
+        index: Box<Expr>,
+    },
     /// `"map"[channel]` as the name argument of texture/environment/shadow.
-    Channel { name: Box<Expr>, channel: Box<Expr> },
+    Channel {
+        name: Box<Expr>,
+        channel: Box<Expr>,
+    },
     /// `handle->name` on a co-shader handle (read-only).
-    Member { base: Box<Expr>, name: String },
+    Member {
+        base: Box<Expr>,
+        name: String,
+    },
     /// `handle->method(args)` on a co-shader handle (dispatched at run time).
-    MethodCall { base: Box<Expr>, method: String, args: Vec<Expr> },
+    MethodCall {
+        base: Box<Expr>,
+        method: String,
+        args: Vec<Expr>,
+    },
     Null,
     This,
 }

@@ -80,10 +80,7 @@ impl BaseType {
 
     /// A three-component type: color or point-like.
     pub const fn is_triple(self) -> bool {
-        matches!(
-            self,
-            BaseType::Color | BaseType::Point | BaseType::Vector | BaseType::Normal
-        )
+        matches!(self, BaseType::Color | BaseType::Point | BaseType::Vector | BaseType::Normal)
     }
 
     /// Types with arithmetic: float, the triples and matrix.
@@ -309,10 +306,7 @@ mod tests {
             Ty::uniform(Type::Array(BaseType::Float, ArrayLen::Fixed(3))).to_string(),
             "uniform float[3]"
         );
-        assert_eq!(
-            Type::Array(BaseType::Shader, ArrayLen::Resizable).to_string(),
-            "shader[]"
-        );
+        assert_eq!(Type::Array(BaseType::Shader, ArrayLen::Resizable).to_string(), "shader[]");
         assert_eq!(Ty::constant(Type::MATRIX).to_string(), "constant matrix");
         assert_eq!(Type::Triple.to_string(), "untyped triple");
     }
@@ -321,10 +315,7 @@ mod tests {
     fn class_join_and_flow() {
         assert_eq!(Class::Uniform.join(Class::Varying), Class::Varying);
         assert_eq!(Class::Constant.join(Class::Uniform), Class::Uniform);
-        assert_eq!(
-            Class::join_all([Class::Constant, Class::Constant]),
-            Class::Constant
-        );
+        assert_eq!(Class::join_all([Class::Constant, Class::Constant]), Class::Constant);
         assert!(Class::Uniform.flows_into(Class::Varying));
         assert!(Class::Constant.flows_into(Class::Uniform));
         assert!(!Class::Varying.flows_into(Class::Uniform));
