@@ -45,9 +45,14 @@ pub(crate) fn scalar(c: &Const, span: Span) -> Result<Val> {
         Const::Matrix(m) => Val::uniform(matrix(m), Shape::M),
         Const::String(s) => {
             let lit = Literal::string(s);
-            Val { lit: Some(s.clone()), ..Val::uniform(quote!(::std::string::String::from(#lit)), Shape::S) }
+            Val {
+                lit: Some(s.clone()),
+                ..Val::uniform(quote!(::std::string::String::from(#lit)), Shape::S)
+            }
         }
         Const::Null => return Err(EmitError::unsupported("shader handles (null)", span)),
-        Const::Array(_) => return Err(EmitError::internal("an array constant where a value is expected")),
+        Const::Array(_) => {
+            return Err(EmitError::internal("an array constant where a value is expected"));
+        }
     })
 }

@@ -20,7 +20,9 @@ pub(crate) fn has_varying_control(body: &Body, block: &Block) -> bool {
                 || has_varying_control(body, else_)
         }
         Stmt::Loop { cond, body: b, step } => {
-            expr_varying(body, *cond) || has_varying_control(body, b) || has_varying_control(body, step)
+            expr_varying(body, *cond)
+                || has_varying_control(body, b)
+                || has_varying_control(body, step)
         }
         Stmt::Region(b) => has_varying_control(body, b),
         Stmt::Illuminance(_) | Stmt::Illuminate { .. } | Stmt::Solar { .. } | Stmt::Gather(_) => {
@@ -35,7 +37,9 @@ pub(crate) fn has_varying_control(body: &Body, block: &Block) -> bool {
 fn departs_loop(block: &Block, depth: u32) -> bool {
     block.stmts.iter().any(|s| match s {
         Stmt::Break(n) | Stmt::Continue(n) => *n == depth + 1,
-        Stmt::Loop { body, step, .. } => departs_loop(body, depth + 1) || departs_loop(step, depth + 1),
+        Stmt::Loop { body, step, .. } => {
+            departs_loop(body, depth + 1) || departs_loop(step, depth + 1)
+        }
         Stmt::If { then, else_, .. } => departs_loop(then, depth) || departs_loop(else_, depth),
         Stmt::Region(b) => departs_loop(b, depth),
         Stmt::Illuminance(il) => departs_loop(&il.body, depth),

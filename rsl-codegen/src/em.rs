@@ -158,10 +158,6 @@ impl<'c, 'a> Em<'c, 'a> {
         Ok(quote!({ #(#stmts)* }))
     }
 
-    pub(crate) fn rt(&self) -> TokenStream {
-        quote!(rt)
-    }
-
     /// The execution mask (`None` in uniform code).
     pub(crate) fn exec(&self) -> Option<TokenStream> {
         let f = self.frames.last()?;
@@ -234,7 +230,12 @@ impl<'c, 'a> Em<'c, 'a> {
 
     /// Lanes computed from a per-lane expression `body` (which uses `__l`, and
     /// [`Em::point`] for the grid point).
-    pub(crate) fn from_fn(&self, shape: Shape, body: TokenStream, span: Span) -> Result<TokenStream> {
+    pub(crate) fn lanes_fn(
+        &self,
+        shape: Shape,
+        body: TokenStream,
+        span: Span,
+    ) -> Result<TokenStream> {
         Ok(match (self.mode, shape) {
             (Mode::Gang, Shape::F) => quote!(rt::gang::Lanes::<GANG_W>::from_fn(|__l| #body)),
             (Mode::Gang, Shape::T) => quote!(rt::gang::Lanes3::<GANG_W>::from_fn(|__l| #body)),
@@ -279,7 +280,7 @@ impl<'c, 'a> Em<'c, 'a> {
             (Mode::Grid, Shape::T) => quote!(rt::wide::Wide3::select(#m, #a, #b)),
             (_, Shape::B) => {
                 let body = quote!(if __m.0[__l] { __a.0[__l] } else { __b.0[__l] });
-                let f = self.from_fn(Shape::B, body, span)?;
+                let f = self.lanes_fn(Shape::B, body, span)?;
                 quote!({ let (__m, __a, __b) = (#m, #a, #b); #f })
             }
             (_, s) => return Err(unsupported_varying(s, span)),
@@ -319,19 +320,23 @@ impl<'c, 'a> Em<'c, 'a> {
     ) -> Result<Val> {
         let ids = self.bind(vals);
         let vary = vals.iter().any(|v| v.vary);
-        let parts: Vec<TokenStream> = ids
-            .iter()
-            .zip(vals)
-            .map(|(id, v)| {
-                if vary || v.shape != Shape::S { self.lane(id, v) } else { quote!(#id.as_str()) }
-            })
-            .collect();
+        let parts: Vec<TokenStream> =
+            ids.iter()
+                .zip(vals)
+                .map(|(id, v)| {
+                    if vary || v.shape != Shape::S {
+                        self.lane(id, v)
+                    } else {
+                        quote!(#id.as_str())
+                    }
+                })
+                .collect();
         let body = f(&parts);
         if !vary {
             return Ok(Val::uniform(body, shape));
         }
         self.need_varying(span)?;
-        Ok(Val::new(self.from_fn(shape, body, span)?, shape, true))
+        Ok(Val::new(self.lanes_fn(shape, body, span)?, shape, true))
     }
 
     /// Whether lane `__l` is active, inside a per-lane closure (`true` in uniform code).

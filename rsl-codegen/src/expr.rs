@@ -55,7 +55,7 @@ impl Em<'_, '_> {
             }
             ExprKind::Select { cond, then, else_ } => {
                 let c = self.expr(*cond)?;
-                let c = self.to_bool(c, span)?;
+                let c = self.truth(c, span)?;
                 let a = self.expr(*then)?;
                 let b = self.expr(*else_)?;
                 self.select_val(c, a, b, span)?
@@ -86,14 +86,12 @@ impl Em<'_, '_> {
         Ok(match self.cx.store[id.0 as usize] {
             Store::Pi => Val::uniform(quote!(::std::f32::consts::PI), Shape::F),
             Store::Uniform | Store::UniformGlobal(_) => {
-                let ts = if shape == Shape::S || shape == Shape::M && false {
-                    quote!(#local.clone())
-                } else {
-                    quote!(#local)
-                };
+                let ts = if shape == Shape::S { quote!(#local.clone()) } else { quote!(#local) };
                 Val::uniform(ts, shape)
             }
-            Store::Unused => return Err(EmitError::internal(format!("`{}` was not planned", var.name))),
+            Store::Unused => {
+                return Err(EmitError::internal(format!("`{}` was not planned", var.name)));
+            }
             _ => {
                 self.need_varying(span)?;
                 Val::new(self.copy(quote!(#local)), shape, true)
@@ -111,7 +109,7 @@ impl Em<'_, '_> {
     }
 
     /// A relation's truth value as 1 or 0 (floats are unchanged).
-    pub(crate) fn to_float(&self, v: Val) -> Val {
+    pub(crate) fn as_float(&self, v: Val) -> Val {
         if v.shape != Shape::B {
             return v;
         }
@@ -124,7 +122,7 @@ impl Em<'_, '_> {
     }
 
     /// A value as a truth value: relations as they are, floats compared with 0.
-    pub(crate) fn to_bool(&mut self, v: Val, span: Span) -> Result<Val> {
+    pub(crate) fn truth(&mut self, v: Val, span: Span) -> Result<Val> {
         match v.shape {
             Shape::B => Ok(v),
             Shape::F => self.map(Shape::B, &[v], span, |a| {
@@ -137,8 +135,8 @@ impl Em<'_, '_> {
 
     /// Converts a value to the shape and class a destination wants.
     pub(crate) fn coerce(&mut self, v: Val, shape: Shape, vary: bool, span: Span) -> Result<Val> {
-        let v = if shape == Shape::F { self.to_float(v) } else { v };
-        let v = if shape == Shape::B { self.to_bool(v, span)? } else { v };
+        let v = if shape == Shape::F { self.as_float(v) } else { v };
+        let v = if shape == Shape::B { self.truth(v, span)? } else { v };
         if v.shape != shape {
             return Err(EmitError::internal(format!(
                 "a {:?} value where a {:?} is wanted",
@@ -152,7 +150,7 @@ impl Em<'_, '_> {
         let mut vals = Vec::new();
         for p in parts {
             let v = self.expr(*p)?;
-            vals.push(self.to_float(v));
+            vals.push(self.as_float(v));
         }
         match (Shape::of(ty), vals.len()) {
             (Some(Shape::T), 3) => {
@@ -165,7 +163,7 @@ impl Em<'_, '_> {
                         ids.iter().zip(&vals2).map(|(i, v)| self.lane(i, v)).collect();
                     let _ = body;
                     let body = quote!(rt::glam::Vec3::new(#(#parts),*));
-                    Ok(Val::new(self.from_fn(Shape::T, body, span)?, Shape::T, true))
+                    Ok(Val::new(self.lanes_fn(Shape::T, body, span)?, Shape::T, true))
                 } else {
                     let ts: Vec<&TokenStream> = vals.iter().map(|v| &v.ts).collect();
                     Ok(Val::uniform(quote!(rt::glam::Vec3::new(#(#ts),*)), Shape::T))
@@ -178,12 +176,16 @@ impl Em<'_, '_> {
                 let ts: Vec<&TokenStream> = vals.iter().map(|v| &v.ts).collect();
                 Ok(Val::uniform(quote!(rt::ops::matrix::from_rsl([#(#ts),*])), Shape::M))
             }
-            _ => Err(EmitError::internal(format!("a constructor of {} from {} values", ty, vals.len()))),
+            _ => Err(EmitError::internal(format!(
+                "a constructor of {} from {} values",
+                ty,
+                vals.len()
+            ))),
         }
     }
 
     fn convert(&mut self, v: Val, from: Option<Type>, to: Type, span: Span) -> Result<Val> {
-        let v = self.to_float(v);
+        let v = self.as_float(v);
         let to_shape = Shape::of(to)
             .ok_or_else(|| EmitError::unsupported(format!("conversion to {to}"), span))?;
         if v.shape == to_shape {
@@ -215,12 +217,12 @@ impl Em<'_, '_> {
     fn unary(&mut self, op: UnaryOp, v: Val, span: Span) -> Result<Val> {
         match op {
             UnaryOp::Neg => {
-                let v = self.to_float(v);
+                let v = self.as_float(v);
                 let ts = &v.ts;
                 Ok(Val::new(quote!((-(#ts))), v.shape, v.vary))
             }
             UnaryOp::Not => {
-                let b = self.to_bool(v, span)?;
+                let b = self.truth(v, span)?;
                 let ts = &b.ts;
                 Ok(Val::new(quote!((!(#ts))), Shape::B, b.vary))
             }
@@ -231,8 +233,8 @@ impl Em<'_, '_> {
         use BinaryOp::*;
         match op {
             And | Or => {
-                let a = self.to_bool(a, span)?;
-                let b = self.to_bool(b, span)?;
+                let a = self.truth(a, span)?;
+                let b = self.truth(b, span)?;
                 let vary = a.vary || b.vary;
                 let (a, b) = if vary { (self.vary(a, span)?, self.vary(b, span)?) } else { (a, b) };
                 let (x, y) = (&a.ts, &b.ts);
@@ -246,8 +248,8 @@ impl Em<'_, '_> {
             }
             _ => {}
         }
-        let a = self.to_float(a);
-        let b = self.to_float(b);
+        let a = self.as_float(a);
+        let b = self.as_float(b);
         let vary = a.vary || b.vary;
         match op {
             Add | Sub | Mul | Div if a.shape == Shape::M || b.shape == Shape::M => {
@@ -318,8 +320,8 @@ impl Em<'_, '_> {
     }
 
     fn select_val(&mut self, c: Val, a: Val, b: Val, span: Span) -> Result<Val> {
-        let a = self.to_float(a);
-        let b = self.to_float(b);
+        let a = self.as_float(a);
+        let b = self.as_float(b);
         let shape = a.shape;
         if !c.vary {
             let vary = a.vary || b.vary;

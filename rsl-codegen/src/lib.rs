@@ -1,3 +1,151 @@
-//! IR -> Rust. Not written yet: the code-generation issue fills this crate (the Rust backend,
-//! the build.rs `Builder` and `compile_dir`, and the crate emitter). Until then it exports
-//! nothing, so nothing can call into a half-built backend.
+//! IR -> Rust: the back end that turns a checked RSL shader into a Rust module.
+//!
+//! [`emit_unit`] gives the items of one shader's module (meant to be placed inside a user's
+//! `mod NAME { ... }`): an `@generated` header, `pub const INFO`, the parameter struct named
+//! after the shader in CamelCase with `Default` (the RSL defaults) and `impl Shader`, and the
+//! entry point of the shader's type. [`emit_module`] wraps each unit of a file in
+//! `pub mod NAME { ... }`.
+//!
+//! The execution model is DESIGN.md's: uniform values are computed once per grid; the
+//! statements between grid barriers run as one fused loop over the grid in gangs of
+//! `GANG_W` = 8 points, every varying value a gang local and every varying `if` / loop a lane
+//! mask; a top-level statement that holds a barrier (a derivative, or lights evaluated at a
+//! computed position) runs over the whole grid at once with the same mask rules. Values used by
+//! several such pieces live in grid arrays.
+//!
+//! Rules the generated code follows (documented once here):
+//! - **Spaces of parameters**: a point, vector or normal parameter holds its value in the space
+//!   named by its default's space string (`point "shader" (0,0,0)` -> "shader"), else in
+//!   "current"; the shader converts it to current space once per grid with
+//!   `ShadeCtx::space_to_current`. `Default` keeps the value in that space.
+//! - **Run-time problems** warn once per site through `ShadeCtx::warn_once`, with a site
+//!   "FILE:LINE:COL" when [`EmitOptions::locate`] is given (else "FILE@BYTE"): unknown spaces
+//!   and colour spaces (identity / unchanged), singular matrices (identity), bad component
+//!   indices, bad spline knot counts, bad formats, and loops that run [`LOOP_CAP`] iterations
+//!   (they stop). Float division by zero gives the IEEE result (inf or NaN) and does **not**
+//!   warn: a check in every division of every fused loop costs more than it tells.
+//! - **printf** prints once per active point, lane by lane, gang by gang (flat index order for
+//!   one call; two calls in one loop interleave per gang of 8 points). A printf of uniform values
+//!   under uniform control prints once per grid.
+//! - **random()** is a hash of a per-grid seed, the point and the call's source position: a
+//!   uniform `random()` is one value per grid. (Calls repeated in a loop repeat their value.)
+//! - Lights: `solar()` without an axis shines on each point along its normal (L = -N);
+//!   `surface()`, `displacement()`, `atmosphere()`, `incident()`, `opposite()` find nothing
+//!   (0, variable unchanged), as no other shader is bound in this runtime.
+//! - Lint allows: the generated items carry `#[allow(...)]` for `unused_*`, `non_snake_case`
+//!   (RSL names such as `Kd` are kept), `unused_labels`, `unreachable_code`, and
+//!   `clippy::all`, `clippy::pedantic`, `clippy::nursery` (the code mirrors the RSL source, so
+//!   whatever a shader writes — `x * 0`, `x == x`, 3.14159 — must not become a lint error).
+//!
+//! [`LOOP_CAP`]: https://docs.rs/rsl-runtime (rsl_runtime::exec::LOOP_CAP, 1e6 iterations)
+
+mod builtins;
+mod consts;
+mod control;
+mod em;
+mod error;
+mod expr;
+mod items;
+mod lights;
+mod names;
+mod output;
+mod plan;
+mod rsl_text;
+mod run;
+mod shape;
+mod stmt;
+mod store;
+mod unit;
+mod uses;
+
+use std::sync::Arc;
+
+use proc_macro2::TokenStream;
+use quote::quote;
+use rsl_frontend::ir::{Module, Unit, UnitKind};
+use rsl_frontend::source::Span;
+
+pub use error::EmitError;
+
+/// Resolves a span of the IR to the "FILE:LINE:COL" text used in run-time warnings.
+pub type Locator = Arc<dyn Fn(Span) -> String + Send + Sync>;
+
+/// How to emit.
+#[derive(Clone)]
+pub struct EmitOptions {
+    /// The path of the runtime crate in the generated code (default `::rsl_runtime`).
+    pub runtime_path: String,
+    /// Format with prettyplease (default true); otherwise the tokens' own spacing.
+    pub format: bool,
+    /// Turns spans into "FILE:LINE:COL" for warning sites; without it sites are "FILE@BYTE".
+    pub locate: Option<Locator>,
+}
+
+impl Default for EmitOptions {
+    fn default() -> Self {
+        EmitOptions { runtime_path: "::rsl_runtime".into(), format: true, locate: None }
+    }
+}
+
+impl std::fmt::Debug for EmitOptions {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("EmitOptions")
+            .field("runtime_path", &self.runtime_path)
+            .field("format", &self.format)
+            .field("locate", &self.locate.as_ref().map(|_| "<fn>"))
+            .finish()
+    }
+}
+
+fn unit_tokens(
+    unit: &Unit,
+    source_name: &str,
+    opts: &EmitOptions,
+) -> Result<TokenStream, EmitError> {
+    let kind = match unit.kind {
+        UnitKind::Shader(k) => k,
+        UnitKind::Class => {
+            return Err(EmitError::Unsupported { what: "shader classes".into(), span: unit.span });
+        }
+    };
+    let body = unit
+        .main
+        .as_ref()
+        .ok_or_else(|| EmitError::Internal(format!("shader `{}` has no body", unit.name)))?;
+    let mut cx = unit::UnitCx::new(unit, kind, source_name, opts.locate.clone());
+    let segs = plan::plan(body, &cx);
+    store::decide(&mut cx, &segs)?;
+    let run = run::entry_body(&cx, body, &segs)?;
+    let tname = names::type_name(&unit.name);
+    let info = items::info(unit, kind)?;
+    let params = items::param_items(unit, &tname)?;
+    let entry = items::entry(&cx, &tname, run)?;
+    Ok(quote!(
+        /// The gang width of the fused per-point loops.
+        pub const GANG_W: usize = rt::gang::WIDTH;
+        #info
+        #params
+        #entry
+    ))
+}
+
+/// The items of one shader's module.
+pub fn emit_unit(unit: &Unit, source_name: &str, opts: &EmitOptions) -> Result<String, EmitError> {
+    let ts = unit_tokens(unit, source_name, opts)?;
+    output::finish(ts, &[source_name], opts)
+}
+
+/// Every unit of a file, each in `pub mod NAME { ... }`.
+pub fn emit_module(
+    module: &Module,
+    source_name: &str,
+    opts: &EmitOptions,
+) -> Result<String, EmitError> {
+    let mut all = TokenStream::new();
+    for unit in &module.units {
+        let ts = unit_tokens(unit, source_name, opts)?;
+        let m = names::ident(&unit.name);
+        all.extend(quote!(pub mod #m { #ts }));
+    }
+    output::finish(all, &[source_name], opts)
+}

@@ -6,12 +6,11 @@ use proc_macro2::{Ident, Span};
 
 /// Rust keywords (strict and reserved, edition 2024).
 const KEYWORDS: &[&str] = &[
-    "as", "async", "await", "break", "const", "continue", "crate", "dyn", "else", "enum",
-    "extern", "false", "fn", "for", "gen", "if", "impl", "in", "let", "loop", "match", "mod",
-    "move", "mut", "pub", "ref", "return", "self", "Self", "static", "struct", "super", "trait",
-    "true", "type", "unsafe", "use", "where", "while", "abstract", "become", "box", "do",
-    "final", "macro", "override", "priv", "typeof", "unsized", "virtual", "yield", "try",
-    "union", "_",
+    "as", "async", "await", "break", "const", "continue", "crate", "dyn", "else", "enum", "extern",
+    "false", "fn", "for", "gen", "if", "impl", "in", "let", "loop", "match", "mod", "move", "mut",
+    "pub", "ref", "return", "self", "Self", "static", "struct", "super", "trait", "true", "type",
+    "unsafe", "use", "where", "while", "abstract", "become", "box", "do", "final", "macro",
+    "override", "priv", "typeof", "unsized", "virtual", "yield", "try", "union", "_",
 ];
 
 /// Names the generated module itself defines; a shader's type name must avoid them.
@@ -36,11 +35,7 @@ fn sanitize(s: &str) -> String {
 /// trailing `_` when it is a Rust keyword or starts like a generated name.
 pub(crate) fn field(name: &str) -> Ident {
     let s = sanitize(name);
-    if KEYWORDS.contains(&s.as_str()) {
-        ident(&format!("{s}_"))
-    } else {
-        ident(&s)
-    }
+    if KEYWORDS.contains(&s.as_str()) { ident(&format!("{s}_")) } else { ident(&s) }
 }
 
 /// The Rust local holding variable number `id` (its RSL name kept for reading).
@@ -90,7 +85,7 @@ mod tests {
         assert_eq!(type_name("my_wood2").to_string(), "MyWood2");
         assert_eq!(type_name("self").to_string(), "SelfShader");
         assert_eq!(type_name("i_n_f_o").to_string(), "INFOShader");
-        assert_eq!(type_name("3d").to_string(), "Shader3d");
+        assert_eq!(type_name("3d").to_string(), "Shader3D");
         assert_eq!(field("Kd").to_string(), "Kd");
         assert_eq!(field("type").to_string(), "type_");
         assert_eq!(field("self").to_string(), "self_");

@@ -87,7 +87,7 @@ impl Em<'_, '_> {
     fn if_stmt(&mut self, cond: ExprId, then: &Block, else_: &Block) -> Result<()> {
         let span = self.span_of(cond);
         let c = self.expr(cond)?;
-        let c = self.to_bool(c, span)?;
+        let c = self.truth(c, span)?;
         if !c.vary {
             let ts = c.ts;
             let t = self.block_with(|em| em.block(then))?;
@@ -103,10 +103,7 @@ impl Em<'_, '_> {
         let (cid, eid) = (self.fresh("c"), self.fresh("e"));
         let cts = c.ts;
         self.push(quote!(let #cid = #cts; let #eid = #exec;));
-        self.masked_block(
-            quote!(#eid.clone() & #cid.clone()),
-            then,
-        )?;
+        self.masked_block(quote!(#eid.clone() & #cid.clone()), then)?;
         if !else_.stmts.is_empty() {
             self.masked_block(quote!(#eid.and_not(#cid)), else_)?;
         }
@@ -137,7 +134,7 @@ impl Em<'_, '_> {
             let r = (|| {
                 let c = self.block_with(|em| {
                     let c = em.expr(cond)?;
-                    let c = em.to_bool(c, span)?;
+                    let c = em.truth(c, span)?;
                     let ts = c.ts;
                     em.push(quote!(if !(#ts) { break #label; }));
                     Ok(())
@@ -167,7 +164,7 @@ impl Em<'_, '_> {
         let r = (|| {
             let c = self.block_with(|em| {
                 let c = em.expr(cond)?;
-                let c = em.to_bool(c, span)?;
+                let c = em.truth(c, span)?;
                 let ts = c.ts;
                 if c.vary {
                     let cur = em.copy(quote!(#lm));
@@ -223,12 +220,10 @@ impl Em<'_, '_> {
     }
 
     fn depart(&mut self, n: u32, cont: bool, span: Span) -> Result<()> {
-        let idx = self
-            .loops
-            .len()
-            .checked_sub(n as usize)
-            .filter(|_| n >= 1)
-            .ok_or_else(|| EmitError::internal(format!("break/continue {n} outside its loop")))?;
+        let idx =
+            self.loops.len().checked_sub(n as usize).filter(|_| n >= 1).ok_or_else(|| {
+                EmitError::internal(format!("break/continue {n} outside its loop"))
+            })?;
         let target = self.loops[idx].clone();
         match target.masked {
             Some((lm, am)) => {
@@ -258,7 +253,8 @@ impl Em<'_, '_> {
         let exec = self.exec().ok_or_else(|| EmitError::internal("no mask"))?;
         let rm = self.fresh("rm");
         self.frames.push(Frame { ident: rm.clone(), base: false });
-        self.regions.push(RegionFrame { label: label.clone(), masked: Some(self.frames.len() - 1) });
+        self.regions
+            .push(RegionFrame { label: label.clone(), masked: Some(self.frames.len() - 1) });
         let inner = self.block_with(|em| em.block(b));
         self.regions.pop();
         self.frames.pop();
@@ -268,11 +264,9 @@ impl Em<'_, '_> {
     }
 
     fn exit(&mut self, span: Span) -> Result<()> {
-        let target = self
-            .regions
-            .last()
-            .cloned()
-            .ok_or_else(|| EmitError::internal(format!("Exit outside a region (at {})", span.lo)))?;
+        let target = self.regions.last().cloned().ok_or_else(|| {
+            EmitError::internal(format!("Exit outside a region (at {})", span.lo))
+        })?;
         match target.masked {
             Some(idx) => self.clear_lanes(idx),
             None => {

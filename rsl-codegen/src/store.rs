@@ -45,10 +45,8 @@ pub(crate) fn decide(cx: &mut UnitCx, segs: &[Seg]) -> Result<()> {
         let id = rsl_frontend::ir::VarId(i as u32);
         let var = &cx.vars[i];
         let varying = var.class == Class::Varying;
-        let in_segs = segs
-            .iter()
-            .filter(|s| s.kind != SegKind::Uniform && s.uses.touches(id))
-            .count();
+        let in_segs =
+            segs.iter().filter(|s| s.kind != SegKind::Uniform && s.uses.touches(id)).count();
         let written = segs.iter().any(|s| s.uses.writes.contains(&id));
         let store = match var.role {
             VarRole::Global { .. } if var.name == "PI" => Store::Pi,

@@ -8,11 +8,11 @@ use rsl_frontend::sema::types::{Class, Type};
 use rsl_frontend::source::Span;
 use rsl_frontend::syntax::ast::ShaderKind;
 
+use crate::Locator;
 use crate::error::{EmitError, Result};
 use crate::shape::global_field;
 use crate::store::Store;
 use crate::uses::Uses;
-use crate::Locator;
 
 pub(crate) struct UnitCx<'a> {
     pub unit: &'a Unit,
@@ -20,8 +20,6 @@ pub(crate) struct UnitCx<'a> {
     /// it).
     pub vars: Vec<Var>,
     pub kind: ShaderKind,
-    /// The runtime crate's path, as tokens (`::rsl_runtime`).
-    pub rt: TokenStream,
     pub source_name: String,
     pub locate: Option<Locator>,
     /// Whether the shader writes P (then the lights must see the new P: lighting is a barrier).
@@ -36,7 +34,6 @@ impl<'a> UnitCx<'a> {
     pub(crate) fn new(
         unit: &'a Unit,
         kind: ShaderKind,
-        rt: TokenStream,
         source_name: &str,
         locate: Option<Locator>,
     ) -> UnitCx<'a> {
@@ -65,7 +62,6 @@ impl<'a> UnitCx<'a> {
             unit,
             vars,
             kind,
-            rt,
             source_name: source_name.to_string(),
             locate,
             p_written,

@@ -170,7 +170,8 @@ pub(crate) fn stmt_uses(body: &Body, s: &Stmt, u: &mut Uses, cx: &UnitCx) {
 /// Whether an expression is varying: its own class, or that of anything inside it.
 pub(crate) fn expr_varying(body: &Body, id: ExprId) -> bool {
     let Some(e) = body.exprs.get(id.0 as usize) else { return false };
-    crate::shape::is_varying(e.class) || children(body, id).into_iter().any(|c| expr_varying(body, c))
+    crate::shape::is_varying(e.class)
+        || children(body, id).into_iter().any(|c| expr_varying(body, c))
 }
 
 /// Whether an expression contains a grid barrier.
@@ -250,7 +251,9 @@ pub(crate) fn stmt_uniform(body: &Body, s: &Stmt, cx: &UnitCx) -> bool {
         Stmt::Illuminance(_) | Stmt::Illuminate { .. } | Stmt::Solar { .. } | Stmt::Gather(_) => {
             return false;
         }
-        Stmt::Assign { place: Place::Var(v) | Place::Element(v, _), .. } if cx.is_varying_var(*v) => {
+        Stmt::Assign { place: Place::Var(v) | Place::Element(v, _), .. }
+            if cx.is_varying_var(*v) =>
+        {
             return false;
         }
         _ => {}

@@ -27,10 +27,7 @@ fn parse_with_diags(src: &str) -> (SourceUnit, String) {
 /// Parses text that must give no diagnostic at all, checks the round trip, returns the unit.
 fn ok(src: &str) -> SourceUnit {
     let (unit, diags) = parse_with_diags(src);
-    assert!(
-        diags.is_empty(),
-        "unexpected diagnostics for {src:?}:\n{diags}"
-    );
+    assert!(diags.is_empty(), "unexpected diagnostics for {src:?}:\n{diags}");
     roundtrip(&unit, src);
     unit
 }
@@ -56,37 +53,25 @@ fn body(src: &str) -> String {
     let dump = syntax::dump(&unit);
     let lines: Vec<&str> = dump.lines().collect();
     assert_eq!(lines[..3], ["unit", "  shader surface t", "    body"]);
-    lines[3..]
-        .iter()
-        .map(|l| format!("{}\n", &l[6..]))
-        .collect()
+    lines[3..].iter().map(|l| format!("{}\n", &l[6..])).collect()
 }
 
 /// Writes `expected` as an indented literal: strips a common leading newline and indentation.
 fn tree(expected: &str) -> String {
-    let lines: Vec<&str> = expected
-        .trim_start_matches('\n')
-        .trim_end()
-        .lines()
-        .collect();
+    let lines: Vec<&str> = expected.trim_start_matches('\n').trim_end().lines().collect();
     let indent = lines
         .iter()
         .filter(|l| !l.trim().is_empty())
         .map(|l| l.len() - l.trim_start().len())
         .min()
         .unwrap_or(0);
-    lines
-        .iter()
-        .map(|l| format!("{}\n", &l[indent..]))
-        .collect()
+    lines.iter().map(|l| format!("{}\n", &l[indent..])).collect()
 }
 
 /// The expression of the statement `src;` in a shader body.
 fn expr_of(src: &str) -> Expr {
     let unit = ok(&format!("surface t() {{ {src}; }}"));
-    let Item::Shader(s) = &unit.items[0] else {
-        panic!("not a shader")
-    };
+    let Item::Shader(s) = &unit.items[0] else { panic!("not a shader") };
     match &s.body.stmts[0].kind {
         StmtKind::Expr(e) => e.clone(),
         other => panic!("not an expression statement: {other:?}"),
@@ -106,10 +91,7 @@ fn full(e: &Expr) -> String {
         ExprKind::Tuple(items) => format!("({})", join(items)),
         ExprKind::ArrayInit(items) => format!("{{{}}}", join(items)),
         ExprKind::Cast { ty, space, expr } => {
-            let space = space
-                .as_ref()
-                .map(|s| format!(" {:?}", s.value))
-                .unwrap_or_default();
+            let space = space.as_ref().map(|s| format!(" {:?}", s.value)).unwrap_or_default();
             format!("({}{} {})", ty.keyword(), space, full(expr))
         }
         ExprKind::Unary { op, expr } => {
@@ -148,13 +130,8 @@ fn diags(src: &str) -> String {
 /// The value of a number literal: the `Number` of `x = LIT;`.
 fn number(lit: &str) -> f64 {
     let (unit, _) = parse_with_diags(&format!("surface t() {{ x = {lit}; }}"));
-    let Item::Shader(s) = &unit.items[0] else {
-        panic!("no shader for {lit}")
-    };
-    let StmtKind::Expr(Expr {
-        kind: ExprKind::Assign { value, .. },
-        ..
-    }) = &s.body.stmts[0].kind
+    let Item::Shader(s) = &unit.items[0] else { panic!("no shader for {lit}") };
+    let StmtKind::Expr(Expr { kind: ExprKind::Assign { value, .. }, .. }) = &s.body.stmts[0].kind
     else {
         panic!("no assignment for {lit}")
     };
@@ -171,22 +148,14 @@ fn number(lit: &str) -> f64 {
 #[test]
 fn empty_files_are_valid() {
     assert_eq!(syntax::dump(&ok("")), "unit\n");
-    assert_eq!(
-        syntax::dump(&ok("  \n/* only a comment */\n// and another\n")),
-        "unit\n"
-    );
-    assert_eq!(
-        syntax::dump(&ok("#pragma once\n#line 3 \"x.sl\"\n")),
-        "unit\n"
-    );
+    assert_eq!(syntax::dump(&ok("  \n/* only a comment */\n// and another\n")), "unit\n");
+    assert_eq!(syntax::dump(&ok("#pragma once\n#line 3 \"x.sl\"\n")), "unit\n");
 }
 
 #[test]
 fn a_traditional_shader_with_parameters() {
-    let unit = ok(
-        "surface dummy(\n    float intensity = 1, amplitude = 0.5;\n    \
-         output color specular = 0; )\n{\n    Ci = specular;\n}\n",
-    );
+    let unit = ok("surface dummy(\n    float intensity = 1, amplitude = 0.5;\n    \
+         output color specular = 0; )\n{\n    Ci = specular;\n}\n");
     assert_eq!(
         syntax::dump(&unit),
         tree(
@@ -214,14 +183,7 @@ fn a_traditional_shader_with_parameters() {
 
 #[test]
 fn every_shader_kind() {
-    for kind in [
-        "surface",
-        "displacement",
-        "volume",
-        "imager",
-        "light",
-        "transformation",
-    ] {
+    for kind in ["surface", "displacement", "volume", "imager", "light", "transformation"] {
         let dump = syntax::dump(&ok(&format!("{kind} s() {{ }}")));
         assert_eq!(dump, format!("unit\n  shader {kind} s\n    body\n"));
     }
@@ -267,8 +229,7 @@ fn functions_with_and_without_return_type_and_the_seed_parameter_list() {
 
 #[test]
 fn a_class_with_members_methods_helpers_and_optional_semicolon() {
-    let unit = ok(
-        "class plastic_stucco(float Ks = .5; color dip = color(.7, 0, .2))\n{\n\
+    let unit = ok("class plastic_stucco(float Ks = .5; color dip = color(.7, 0, .2))\n{\n\
          varying float magnitude = 0;\n\
          public constant float m_max;\n\
          private uniform shader m_other;\n\
@@ -276,8 +237,7 @@ fn a_class_with_members_methods_helpers_and_optional_semicolon() {
          public void light(output vector L; output color Cl) { }\n\
          public float userMethod(float a) { return a; }\n\
          color helper() { return 1; }\n\
-         };\n",
-    );
+         };\n");
     assert_eq!(
         syntax::dump(&unit),
         tree(
@@ -426,12 +386,8 @@ fn a_declaration_without_a_type_is_read_as_float_with_a_warning() {
         text,
         "t.sl:2:13: warning: missing type in declaration of `numSamples`; assuming float\n"
     );
-    let Item::Shader(s) = &unit.items[0] else {
-        panic!()
-    };
-    let StmtKind::Decl(d) = &s.body.stmts[0].kind else {
-        panic!()
-    };
+    let Item::Shader(s) = &unit.items[0] else { panic!() };
+    let StmtKind::Decl(d) = &s.body.stmts[0].kind else { panic!() };
     assert_eq!(d.ty.class, Some(StorageClass::Uniform));
     assert_eq!(d.ty.name, None);
     roundtrip(&unit, src);
@@ -726,9 +682,7 @@ fn primaries_calls_members_and_methods() {
 #[test]
 fn shader_type_words_are_names_outside_shader_definitions() {
     assert_eq!(
-        full(&expr_of(
-            "x = surface(\"Kd\", k) + displacement(\"d\", e) + light + volume"
-        )),
+        full(&expr_of("x = surface(\"Kd\", k) + displacement(\"d\", e) + light + volume")),
         "(x = (((surface(\"Kd\", k) + displacement(\"d\", e)) + light) + volume))"
     );
     // texture, environment, shadow, int and filterwidth are ordinary names.
@@ -743,9 +697,7 @@ fn shader_type_words_are_names_outside_shader_definitions() {
 #[test]
 fn keywords_need_a_word_boundary() {
     assert_eq!(
-        full(&expr_of(
-            "iffy = floaty + forty + colors + nullish + thisone"
-        )),
+        full(&expr_of("iffy = floaty + forty + colors + nullish + thisone")),
         "(iffy = ((((floaty + forty) + colors) + nullish) + thisone))"
     );
 }
@@ -777,27 +729,12 @@ fn tuples_casts_and_space_strings() {
         full(&expr_of("m = (1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1)")),
         "(m = (1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1))"
     );
-    assert_eq!(
-        full(&expr_of("c = color \"hsv\" (h, s, v)")),
-        "(c = (color \"hsv\" (h, s, v)))"
-    );
-    assert_eq!(
-        full(&expr_of("q = point \"world\" p")),
-        "(q = (point \"world\" p))"
-    );
-    assert_eq!(
-        full(&expr_of("m = matrix \"object\" 1")),
-        "(m = (matrix \"object\" 1))"
-    );
+    assert_eq!(full(&expr_of("c = color \"hsv\" (h, s, v)")), "(c = (color \"hsv\" (h, s, v)))");
+    assert_eq!(full(&expr_of("q = point \"world\" p")), "(q = (point \"world\" p))");
+    assert_eq!(full(&expr_of("m = matrix \"object\" 1")), "(m = (matrix \"object\" 1))");
     assert_eq!(full(&expr_of("n = normal 0")), "(n = (normal 0))");
-    assert_eq!(
-        full(&expr_of("f = float noise(P)")),
-        "(f = (float noise(P)))"
-    );
-    assert_eq!(
-        full(&expr_of("v = vector(0, 1, 0)")),
-        "(v = (vector (0, 1, 0)))"
-    );
+    assert_eq!(full(&expr_of("f = float noise(P)")), "(f = (float noise(P)))");
+    assert_eq!(full(&expr_of("v = vector(0, 1, 0)")), "(v = (vector (0, 1, 0)))");
     // Parentheses make no node of their own.
     assert_eq!(full(&expr_of("((x)) = ((a))")), "(x = a)");
 }
@@ -829,10 +766,7 @@ fn precedence_table() {
         ("- float x", "(-(float x))"),
         ("float -x", "(float (-x))"),
         ("point \"world\" p + q", "((point \"world\" p) + q)"),
-        (
-            "color \"hsv\" (h, s, v) * 2",
-            "((color \"hsv\" (h, s, v)) * 2)",
-        ),
+        ("color \"hsv\" (h, s, v) * 2", "((color \"hsv\" (h, s, v)) * 2)"),
         ("a + b < c * d", "((a + b) < (c * d))"),
         ("a < b == c > d", "((a < b) == (c > d))"),
         ("a <= b != c >= d", "((a <= b) != (c >= d))"),
@@ -918,10 +852,7 @@ fn character_constants_are_their_codes() {
 #[test]
 fn octal_numbers_warn_that_they_are_octal() {
     let (_, text) = parse_with_diags("surface t() { x = 017; y = 07; z = 0; }");
-    assert_eq!(
-        text,
-        "t.sl:1:19: warning: `017` is an octal number (value 15), as in C\n"
-    );
+    assert_eq!(text, "t.sl:1:19: warning: `017` is an octal number (value 15), as in C\n");
 }
 
 #[test]
@@ -937,12 +868,8 @@ fn string_escapes() {
     ];
     for (lit, want) in table {
         let e = expr_of(&format!("s = {lit}"));
-        let ExprKind::Assign { value, .. } = e.kind else {
-            panic!()
-        };
-        let ExprKind::String(s) = value.kind else {
-            panic!()
-        };
+        let ExprKind::Assign { value, .. } = e.kind else { panic!() };
+        let ExprKind::String(s) = value.kind else { panic!() };
         assert_eq!(s.value, want, "literal {lit}");
     }
 }
@@ -963,59 +890,23 @@ fn error_messages_and_positions() {
             "surface s() {\n    float a = 1\n    float b = 2;\n}",
             "t.sl:2:16: error: expected ';' after this declaration\n",
         ),
-        (
-            "plugin \"x\"\n",
-            "t.sl:1:11: error: expected ';' after this declaration\n",
-        ),
-        (
-            "surface s() { x = f(a, b; }",
-            "t.sl:1:25: error: expected ')' to close this '('\n",
-        ),
+        ("plugin \"x\"\n", "t.sl:1:11: error: expected ';' after this declaration\n"),
+        ("surface s() { x = f(a, b; }", "t.sl:1:25: error: expected ')' to close this '('\n"),
         (
             "surface s() { if (a < b { x = 1; } }",
             "t.sl:1:25: error: expected ')' to close this '('\n",
         ),
-        (
-            "surface s() { x = a[1; }",
-            "t.sl:1:22: error: expected ']' to close this '['\n",
-        ),
+        ("surface s() { x = a[1; }", "t.sl:1:22: error: expected ']' to close this '['\n"),
         // At the end of the text: just after the last token.
-        (
-            "surface s() {\n    x = 1;\n",
-            "t.sl:2:11: error: expected '}' to close this '{'\n",
-        ),
-        (
-            "surface s() { x = \"abc; }",
-            "t.sl:1:19: error: unterminated string literal\n",
-        ),
-        (
-            "surface s() { x = 1; /* abc }",
-            "t.sl:1:22: error: unterminated comment\n",
-        ),
-        (
-            "surface s() { x = 'a; }",
-            "t.sl:1:19: error: unterminated character constant\n",
-        ),
-        (
-            "surface s() { x = 1; } }",
-            "t.sl:1:24: error: unexpected `}`\n",
-        ),
-        (
-            "surface s() { if (a) } ",
-            "t.sl:1:22: error: unexpected `}`\n",
-        ),
-        (
-            "surface s(1) { }",
-            "t.sl:1:11: error: expected a parameter declaration\n",
-        ),
-        (
-            "surface s() { x = ; }",
-            "t.sl:1:19: error: expected an expression\n",
-        ),
-        (
-            "surface s() { x = (a + ); }",
-            "t.sl:1:24: error: expected an expression\n",
-        ),
+        ("surface s() {\n    x = 1;\n", "t.sl:2:11: error: expected '}' to close this '{'\n"),
+        ("surface s() { x = \"abc; }", "t.sl:1:19: error: unterminated string literal\n"),
+        ("surface s() { x = 1; /* abc }", "t.sl:1:22: error: unterminated comment\n"),
+        ("surface s() { x = 'a; }", "t.sl:1:19: error: unterminated character constant\n"),
+        ("surface s() { x = 1; } }", "t.sl:1:24: error: unexpected `}`\n"),
+        ("surface s() { if (a) } ", "t.sl:1:22: error: unexpected `}`\n"),
+        ("surface s(1) { }", "t.sl:1:11: error: expected a parameter declaration\n"),
+        ("surface s() { x = ; }", "t.sl:1:19: error: expected an expression\n"),
+        ("surface s() { x = (a + ); }", "t.sl:1:24: error: expected an expression\n"),
         (
             "surface s() { x = a ? b ; }",
             "t.sl:1:25: error: expected ':' in this conditional expression\n",
@@ -1024,90 +915,42 @@ fn error_messages_and_positions() {
             "surface s() { for (i = 0; i < n) x; }",
             "t.sl:1:32: error: expected ';' in the `for` header\n",
         ),
-        (
-            "surface s() { if a { } }",
-            "t.sl:1:18: error: expected '(' after `if`\n",
-        ),
-        (
-            "surface s() { while a { } }",
-            "t.sl:1:21: error: expected '(' after `while`\n",
-        ),
-        (
-            "surface s { }",
-            "t.sl:1:11: error: expected a parameter list `(...)` after `s`\n",
-        ),
-        (
-            "surface s() { i++; }",
-            "t.sl:1:17: error: RSL has no `++` operator; write `x += 1`\n",
-        ),
-        (
-            "surface s() { i--; }",
-            "t.sl:1:18: error: RSL has no `--` operator; write `x -= 1`\n",
-        ),
-        (
-            "surface s() { flaot x = 1; }",
-            "t.sl:1:15: error: unknown type name `flaot`\n",
-        ),
-        (
-            "surface s() { else x; }",
-            "t.sl:1:15: error: unexpected `else`\n",
-        ),
-        (
-            "surface s() { float = 1; }",
-            "t.sl:1:21: error: expected a name after `float`\n",
-        ),
-        (
-            "123 x",
-            "t.sl:1:1: error: expected a function, shader or class definition\n",
-        ),
-        (
-            "surface s() { x = 1 @ 2; }",
-            "t.sl:1:21: error: unexpected character `@`\n",
-        ),
+        ("surface s() { if a { } }", "t.sl:1:18: error: expected '(' after `if`\n"),
+        ("surface s() { while a { } }", "t.sl:1:21: error: expected '(' after `while`\n"),
+        ("surface s { }", "t.sl:1:11: error: expected a parameter list `(...)` after `s`\n"),
+        ("surface s() { i++; }", "t.sl:1:17: error: RSL has no `++` operator; write `x += 1`\n"),
+        ("surface s() { i--; }", "t.sl:1:18: error: RSL has no `--` operator; write `x -= 1`\n"),
+        ("surface s() { flaot x = 1; }", "t.sl:1:15: error: unknown type name `flaot`\n"),
+        ("surface s() { else x; }", "t.sl:1:15: error: unexpected `else`\n"),
+        ("surface s() { float = 1; }", "t.sl:1:21: error: expected a name after `float`\n"),
+        ("123 x", "t.sl:1:1: error: expected a function, shader or class definition\n"),
+        ("surface s() { x = 1 @ 2; }", "t.sl:1:21: error: unexpected character `@`\n"),
         (
             "surface s() { x = a # b; }\n",
             "t.sl:1:21: error: stray `#`: a preprocessor line must start with `#`\n",
         ),
-        (
-            "surface s() { x = 1abc; }",
-            "t.sl:1:19: error: invalid number `1abc`\n",
-        ),
-        (
-            "surface s() { x = ''; }",
-            "t.sl:1:19: error: empty character constant\n",
-        ),
+        ("surface s() { x = 1abc; }", "t.sl:1:19: error: invalid number `1abc`\n"),
+        ("surface s() { x = ''; }", "t.sl:1:19: error: empty character constant\n"),
         (
             "surface s() { x = 'ab'; }",
             "t.sl:1:19: error: a character constant must hold exactly one character\n",
         ),
-        (
-            "surface s() { x = 08; }",
-            "t.sl:1:19: error: invalid digit in octal number `08`\n",
-        ),
+        ("surface s() { x = 08; }", "t.sl:1:19: error: invalid digit in octal number `08`\n"),
         (
             "surface s() { y = \"\\x100\"; }",
             "t.sl:1:20: error: escape sequence `\\x100` is out of range\n",
         ),
-        (
-            "surface s() { y = \"\\q\"; }",
-            "t.sl:1:20: warning: unknown escape sequence `\\q`\n",
-        ),
+        ("surface s() { y = \"\\q\"; }", "t.sl:1:20: warning: unknown escape sequence `\\q`\n"),
         (
             "surface s() { x = 1e999; }",
             "t.sl:1:19: warning: number `1e999` is too large for a float\n",
         ),
-        (
-            "struct foo { float x; }",
-            "t.sl:1:1: error: `struct` definitions are not supported\n",
-        ),
+        ("struct foo { float x; }", "t.sl:1:1: error: `struct` definitions are not supported\n"),
         (
             "surface s(float a) { }",
             "t.sl:1:17: error: shader parameter `a` needs a default value\n",
         ),
-        (
-            "class c(float a) { }",
-            "t.sl:1:15: error: shader parameter `a` needs a default value\n",
-        ),
+        ("class c(float a) { }", "t.sl:1:15: error: shader parameter `a` needs a default value\n"),
         (
             "float f(float a = 1) { return a; }",
             "t.sl:1:19: error: function parameters cannot have default values\n",
@@ -1116,18 +959,9 @@ fn error_messages_and_positions() {
             "surface s() { for (float i = 0; i < 1; i += 1) x; }",
             "t.sl:1:20: error: a `for` loop cannot declare a variable; declare it before the loop\n",
         ),
-        (
-            "surface s() { 1 = x; }",
-            "t.sl:1:15: error: cannot assign to this expression\n",
-        ),
-        (
-            "surface s() { a + b = c; }",
-            "t.sl:1:15: error: cannot assign to this expression\n",
-        ),
-        (
-            "surface s() { a ? b : c = d; }",
-            "t.sl:1:15: error: cannot assign to this expression\n",
-        ),
+        ("surface s() { 1 = x; }", "t.sl:1:15: error: cannot assign to this expression\n"),
+        ("surface s() { a + b = c; }", "t.sl:1:15: error: cannot assign to this expression\n"),
+        ("surface s() { a ? b : c = d; }", "t.sl:1:15: error: cannot assign to this expression\n"),
         (
             "surface s() { break 0; }",
             "t.sl:1:21: error: the level of `break` must be a positive whole number\n",
@@ -1136,10 +970,7 @@ fn error_messages_and_positions() {
             "surface s() { continue 1.5; }",
             "t.sl:1:24: error: the level of `continue` must be a positive whole number\n",
         ),
-        (
-            "surface s() { extern x; }",
-            "t.sl:1:22: error: missing type in declaration of `x`\n",
-        ),
+        ("surface s() { extern x; }", "t.sl:1:22: error: missing type in declaration of `x`\n"),
         (
             "surface s() { uniform varying float x; }",
             "t.sl:1:23: error: conflicting storage classes `uniform` and `varying`\n",
@@ -1152,37 +983,22 @@ fn error_messages_and_positions() {
             "surface s() { public float y; }",
             "t.sl:1:15: error: `public` is allowed only on members of a class\n",
         ),
-        (
-            "surface s() { } ;",
-            "t.sl:1:17: warning: unnecessary `;` after this shader definition\n",
-        ),
+        ("surface s() { } ;", "t.sl:1:17: warning: unnecessary `;` after this shader definition\n"),
         (";", "t.sl:1:1: warning: unnecessary `;` at the top level\n"),
-        (
-            "surface s() { Ci = Cs * 0.5); }",
-            "t.sl:1:28: error: unexpected `)`\n",
-        ),
+        ("surface s() { Ci = Cs * 0.5); }", "t.sl:1:28: error: unexpected `)`\n"),
         (
             "surface s() { float if = 1; }",
             "t.sl:1:21: error: `if` is a keyword and cannot be used as a name\n",
         ),
-        (
-            "surface ()\n{ }",
-            "t.sl:1:9: error: expected a name after `surface`\n",
-        ),
+        ("surface ()\n{ }", "t.sl:1:9: error: expected a name after `surface`\n"),
         (
             "class c() { public void surface(output color Ci) { public float f() { return 1; } } }",
             "t.sl:1:52: error: a method cannot be defined inside a function \
              (`public` is allowed only on members of a class)\n",
         ),
-        (
-            "class c() { float x = 1 }",
-            "t.sl:1:24: error: expected ';' after this declaration\n",
-        ),
+        ("class c() { float x = 1 }", "t.sl:1:24: error: expected ';' after this declaration\n"),
         ("class c() { 1 }", "t.sl:1:13: error: unexpected `1`\n"),
-        (
-            "surface s() { x = 1; \n",
-            "t.sl:1:21: error: expected '}' to close this '{'\n",
-        ),
+        ("surface s() { x = 1; \n", "t.sl:1:21: error: expected '}' to close this '{'\n"),
     ];
     for (src, want) in table {
         assert_eq!(diags(src), want, "for {src:?}");
@@ -1198,10 +1014,7 @@ fn an_unclosed_bracket_is_labelled_where_it_opens() {
     let mut d = Diagnostics::new();
     syntax::parse(src, &map, &mut d);
     let rich = render_all(&files, d.iter(), RenderStyle::Rich);
-    assert!(
-        rich.contains("error: expected ')' to close this '('"),
-        "{rich}"
-    );
+    assert!(rich.contains("error: expected ')' to close this '('"), "{rich}");
     assert!(rich.contains("--> t.sl:4:12"), "{rich}");
     // The secondary label points at the `(` on line 3, column 10.
     let label = d.iter().next().unwrap().labels[0].clone();
@@ -1257,19 +1070,13 @@ fn positions_go_through_the_source_map() {
 fn spans_cover_what_was_written() {
     let src = "surface t() { Ci = a + f(b); }";
     let unit = ok(src);
-    let Item::Shader(s) = &unit.items[0] else {
-        panic!()
-    };
+    let Item::Shader(s) = &unit.items[0] else { panic!() };
     let stmt = &s.body.stmts[0];
     let at = |sp: rsl_frontend::source::Span| &src[sp.lo as usize..sp.hi as usize];
     assert_eq!(at(stmt.span), "Ci = a + f(b);");
-    let StmtKind::Expr(e) = &stmt.kind else {
-        panic!()
-    };
+    let StmtKind::Expr(e) = &stmt.kind else { panic!() };
     assert_eq!(at(e.span), "Ci = a + f(b)");
-    let ExprKind::Assign { value, .. } = &e.kind else {
-        panic!()
-    };
+    let ExprKind::Assign { value, .. } = &e.kind else { panic!() };
     assert_eq!(at(value.span), "a + f(b)");
     assert_eq!(at(s.name.span), "t");
     assert_eq!(at(s.span), src);
@@ -1342,20 +1149,12 @@ fn printing_keeps_an_else_with_its_own_if() {
     // if printed bare: the printer braces it.
     let inner = "surface t() { if (a) { if (b) x; } else y; }";
     let unit = ok(inner);
-    let Item::Shader(s) = &unit.items[0] else {
-        panic!()
-    };
+    let Item::Shader(s) = &unit.items[0] else { panic!() };
     let mut made = unit.clone();
-    let Item::Shader(m) = &mut made.items[0] else {
-        panic!()
-    };
-    let StmtKind::If { arms, .. } = &mut m.body.stmts[0].kind else {
-        panic!()
-    };
+    let Item::Shader(m) = &mut made.items[0] else { panic!() };
+    let StmtKind::If { arms, .. } = &mut m.body.stmts[0].kind else { panic!() };
     // Unwrap the block: the arm body is now the bare inner `if`.
-    let StmtKind::Block(b) = &arms[0].body.kind else {
-        panic!()
-    };
+    let StmtKind::Block(b) = &arms[0].body.kind else { panic!() };
     arms[0].body = b.stmts[0].clone();
     let printed = syntax::print_rsl(&made);
     let (again, text) = parse_with_diags(&printed);
@@ -1381,28 +1180,17 @@ fn deep_nesting_is_refused_with_a_diagnostic() {
         shader(&format!("x = {}1{};", "(".repeat(deep), ")".repeat(deep))),
         shader(&format!("{}{}", "{".repeat(deep), "}".repeat(deep))),
         shader(&format!("{} x = 1;", "if (a) ".repeat(deep))),
-        shader(&format!(
-            "{} x = 1; {}",
-            "if (a) {".repeat(deep),
-            "}".repeat(deep)
-        )),
+        shader(&format!("{} x = 1; {}", "if (a) {".repeat(deep), "}".repeat(deep))),
         shader(&format!("x = {}1{};", "f(".repeat(deep), ")".repeat(deep))),
         shader(&format!("x = {}1{};", "a[".repeat(deep), "]".repeat(deep))),
-        shader(&format!(
-            "x = {}1{};",
-            "a ? ".repeat(deep),
-            " : b".repeat(deep)
-        )),
+        shader(&format!("x = {}1{};", "a ? ".repeat(deep), " : b".repeat(deep))),
         shader(&format!("{} x;", "else ".repeat(deep))),
     ];
     let want = format!("nesting too deep: more than {MAX_NESTING} levels");
     for src in &cases {
         let text = diags(src);
         assert_eq!(text.lines().count(), 1, "{}", &text[..text.len().min(300)]);
-        assert!(
-            text.contains(&want) || text.contains("unexpected `else`"),
-            "{text}"
-        );
+        assert!(text.contains(&want) || text.contains("unexpected `else`"), "{text}");
     }
 }
 
@@ -1432,11 +1220,7 @@ fn nesting_just_below_the_limits_is_accepted_and_every_pass_copes() {
         shader(&format!("x = {}1{};", "(".repeat(n), ")".repeat(n))),
         shader(&format!("{}{}", "{".repeat(n), "}".repeat(n))),
         shader(&format!("{} x = 1;", "if (a) ".repeat(n))),
-        shader(&format!(
-            "{} x = 1; {}",
-            "if (a) {".repeat(n),
-            "}".repeat(n)
-        )),
+        shader(&format!("{} x = 1; {}", "if (a) {".repeat(n), "}".repeat(n))),
         shader(&format!("x = {}1{};", "f(".repeat(n), ")".repeat(n))),
         shader(&format!("x = {}1{};", "a ? ".repeat(n), " : b".repeat(n))),
         shader(&format!("x = 1{};", " + a".repeat(MAX_EXPR_DEPTH - 3))),
@@ -1518,8 +1302,5 @@ fn comments_and_kept_directive_lines_anywhere_between_tokens() {
     );
     // Positions after a comment with multi-byte characters are still right.
     let (_, text) = parse_with_diags("surface t() { /* éé */ x = 1 }");
-    assert_eq!(
-        text,
-        "t.sl:1:29: error: expected ';' after this statement\n"
-    );
+    assert_eq!(text, "t.sl:1:29: error: expected ';' after this statement\n");
 }

@@ -172,6 +172,43 @@ pub fn value_is_uniform(v: &Value) -> bool {
     !matches!(v, Value::VaryingFloat(_) | Value::VaryingTriple(_))
 }
 
+/// The near and far clipping planes (the "Clipping" option; RenderMan's defaults when the host
+/// has none).
+pub fn clipping(ctx: &ShadeCtx) -> (f32, f32) {
+    match ctx.services.option("Clipping") {
+        Some(Value::FloatArray(a)) if a.len() >= 2 => (a[0], a[1]),
+        _ => (1e-10, 1e38),
+    }
+}
+
+/// A seed for `random()` that differs between grids and is the same every time one grid is
+/// shaded: a hash of the first point's position and parameters.
+pub fn grid_seed(g: &Grid) -> u32 {
+    let mut h: u32 = 0x9E37_79B9;
+    let first = |a: &[f32]| a.first().copied().unwrap_or(0.0).to_bits();
+    for bits in [first(&g.p.x), first(&g.p.y), first(&g.p.z), first(&g.u), first(&g.v)] {
+        h = (h ^ bits).wrapping_mul(0x85EB_CA6B).rotate_left(13);
+    }
+    h ^ g.len() as u32
+}
+
+/// The spline basis named `name` (an unknown name warns once and gives Catmull-Rom).
+pub fn spline_basis(ctx: &ShadeCtx, site: &str, name: &str) -> crate::ops::spline::Basis {
+    crate::ops::spline::Basis::from_name(name).unwrap_or_else(|| {
+        ctx.warn_once(site, || format!("unknown spline basis \"{name}\"; using catmull-rom"));
+        crate::ops::spline::Basis::CatmullRom
+    })
+}
+
+/// The filter named `name` for `filterstep` (an unknown name warns once and gives the default,
+/// Catmull-Rom).
+pub fn filter(ctx: &ShadeCtx, site: &str, name: &str) -> crate::ops::math::Filter {
+    crate::ops::math::Filter::from_name(name).unwrap_or_else(|| {
+        ctx.warn_once(site, || format!("unknown filter \"{name}\"; using catmull-rom"));
+        crate::ops::math::Filter::CatmullRom
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -24,6 +24,7 @@ pub mod illum;
 pub mod info;
 pub mod light;
 pub mod ops;
+pub mod params;
 pub mod registry;
 pub mod services;
 pub mod shader;

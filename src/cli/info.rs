@@ -51,7 +51,11 @@ pub(crate) fn run(args: Args) -> u8 {
     };
     let text = if args.json {
         let units: Vec<String> = module.units.iter().map(unit_json).collect();
-        if units.len() == 1 { format!("{}\n", units[0]) } else { format!("[{}]\n", units.join(",")) }
+        if units.len() == 1 {
+            format!("{}\n", units[0])
+        } else {
+            format!("[{}]\n", units.join(","))
+        }
     } else {
         module.units.iter().map(unit_text).collect::<Vec<_>>().join("\n")
     };
@@ -101,7 +105,13 @@ fn unit_text(unit: &Unit) -> String {
             None => "(computed when the shader runs)".into(),
         };
         let space = p.space.as_ref().map(|s| format!(" in \"{s}\" space")).unwrap_or_default();
-        let _ = writeln!(out, "    {output}{} {} {} = {default}{space}", class_name(v.class), v.ty, v.name);
+        let _ = writeln!(
+            out,
+            "    {output}{} {} {} = {default}{space}",
+            class_name(v.class),
+            v.ty,
+            v.name
+        );
     }
     for m in &unit.methods {
         let access = if m.public { "public " } else { "" };

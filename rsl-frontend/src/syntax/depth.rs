@@ -42,9 +42,7 @@ pub(crate) fn check(tokens: &[Token], src: &str, limit: usize) -> Result<(), usi
         let is_punct = tok.kind == TokKind::Punct;
         if let Some(takes_else) = expect_body.take() {
             if is_punct && text == "{" {
-                stack.push(Level::Brace {
-                    body: Some(takes_else),
-                });
+                stack.push(Level::Brace { body: Some(takes_else) });
                 if stack.len() > limit {
                     return Err(i);
                 }
@@ -83,9 +81,7 @@ pub(crate) fn check(tokens: &[Token], src: &str, limit: usize) -> Result<(), usi
         }
         match text {
             "(" => {
-                stack.push(Level::Paren {
-                    header: header_pending.take(),
-                });
+                stack.push(Level::Paren { header: header_pending.take() });
             }
             "[" => stack.push(Level::Bracket),
             "{" => stack.push(Level::Brace { body: None }),
@@ -160,9 +156,7 @@ mod tests {
 
     fn max_ok(src: &str) -> usize {
         let toks = lex(src).tokens;
-        (0..64)
-            .find(|&l| check(&toks, src, l).is_ok())
-            .unwrap_or(64)
+        (0..64).find(|&l| check(&toks, src, l).is_ok()).unwrap_or(64)
     }
 
     #[test]

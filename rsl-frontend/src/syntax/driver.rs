@@ -19,12 +19,7 @@ use crate::source::{SourceMap, Span};
 pub(crate) fn parse_unit(text: &str, map: &SourceMap, diags: &mut Diagnostics) -> SourceUnit {
     let lexed = lexer::lex(text);
     let blank = lexed.blanked(text);
-    let mut cx = Ctx {
-        text,
-        map,
-        diags,
-        off: 0,
-    };
+    let mut cx = Ctx { text, map, diags, off: 0 };
     let mut unit = SourceUnit::default();
     let mut lex_errors = lexed.errors.iter().peekable();
     let pieces = items::split(&lexed.tokens, text);

@@ -86,14 +86,8 @@ impl Dumper {
     }
 
     fn function(&mut self, d: usize, f: &FunctionDef) {
-        let ret = f
-            .return_type
-            .as_ref()
-            .map_or("<none>".to_string(), type_text);
-        self.line(
-            d,
-            &format!("function {}{} {}", access_text(f.access), ret, f.name.name),
-        );
+        let ret = f.return_type.as_ref().map_or("<none>".to_string(), type_text);
+        self.line(d, &format!("function {}{} {}", access_text(f.access), ret, f.name.name));
         self.params(d + 1, &f.params);
         self.line(d + 1, "body");
         self.block(d + 2, &f.body);
@@ -102,10 +96,7 @@ impl Dumper {
     fn params(&mut self, d: usize, params: &[Param]) {
         for p in params {
             let output = if p.output { "output " } else { "" };
-            self.line(
-                d,
-                &format!("param {}{} {}", output, type_text(&p.ty), p.name.name),
-            );
+            self.line(d, &format!("param {}{} {}", output, type_text(&p.ty), p.name.name));
             self.array(d + 1, p.array.as_ref());
             if let Some(e) = &p.default {
                 self.line(d + 1, "default");
@@ -189,12 +180,7 @@ impl Dumper {
                 self.labelled_expr(d + 1, "cond", cond);
                 self.labelled_stmt(d + 1, "body", body);
             }
-            StmtKind::For {
-                init,
-                cond,
-                step,
-                body,
-            } => {
+            StmtKind::For { init, cond, step, body } => {
                 self.line(d, "for");
                 for (label, part) in [("init", init), ("cond", cond), ("step", step)] {
                     match part {
@@ -216,11 +202,7 @@ impl Dumper {
             StmtKind::Illuminance { args, body } => self.construct(d, "illuminance", args, body),
             StmtKind::Illuminate { args, body } => self.construct(d, "illuminate", args, body),
             StmtKind::Solar { args, body } => self.construct(d, "solar", args, body),
-            StmtKind::Gather {
-                args,
-                body,
-                else_body,
-            } => {
+            StmtKind::Gather { args, body, else_body } => {
                 self.construct(d, "gather", args, body);
                 if let Some(e) = else_body {
                     self.labelled_stmt(d + 1, "else", e);

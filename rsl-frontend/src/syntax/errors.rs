@@ -100,10 +100,7 @@ pub(crate) fn expected_open_paren_after(keyword: &str) -> String {
 }
 
 pub(crate) fn expected_param_list_after(name: &str) -> String {
-    format!(
-        "expected a parameter list `(...)` after `{}`",
-        shorten(name)
-    )
+    format!("expected a parameter list `(...)` after `{}`", shorten(name))
 }
 
 pub(crate) fn expected_name_after(word: &str) -> String {
@@ -155,10 +152,7 @@ pub(crate) fn method_inside_function(word: &str) -> String {
 }
 
 pub(crate) fn keyword_as_name(word: &str) -> String {
-    format!(
-        "`{}` is a keyword and cannot be used as a name",
-        shorten(word)
-    )
+    format!("`{}` is a keyword and cannot be used as a name", shorten(word))
 }
 
 pub(crate) fn access_outside_class(word: &str) -> String {

@@ -42,9 +42,8 @@ const ITEM_START: [Rule; 7] = [
     Rule::shader_kind,
 ];
 
-const TYPE_WORDS: [&str; 9] = [
-    "float", "color", "point", "vector", "normal", "matrix", "string", "shader", "void",
-];
+const TYPE_WORDS: [&str; 9] =
+    ["float", "color", "point", "vector", "normal", "matrix", "string", "shader", "void"];
 
 fn span_of(t: &Token) -> Span {
     Span::new(t.lo, t.hi)
@@ -84,11 +83,7 @@ pub(crate) fn report(cx: &mut Ctx, lexed: &Lexed, first: usize, err: Error<Rule>
         _ => false,
     };
     if expr_expected && (adjacent(prev, found, "+") || adjacent(prev2, prev, "-")) {
-        let op = if adjacent(prev, found, "+") {
-            "++"
-        } else {
-            "--"
-        };
+        let op = if adjacent(prev, found, "+") { "++" } else { "--" };
         cx.error(errors::no_such_operator(op), found_span);
         return;
     }
@@ -134,11 +129,7 @@ pub(crate) fn report(cx: &mut Ctx, lexed: &Lexed, first: usize, err: Error<Rule>
     } else if has(Rule::param_head) && found_text != Some(")") {
         diag(cx, errors::EXPECTED_PARAM, found_span)
     } else if has(Rule::close_paren) || has(Rule::close_bracket) {
-        let (open, close) = if has(Rule::close_paren) {
-            ("(", ')')
-        } else {
-            ("[", ']')
-        };
+        let (open, close) = if has(Rule::close_paren) { ("(", ')') } else { ("[", ']') };
         unclosed(cx, lexed, first, idx, open, close, found_span)
     } else if expr_expected {
         match (prev, found) {
@@ -165,11 +156,9 @@ pub(crate) fn report(cx: &mut Ctx, lexed: &Lexed, first: usize, err: Error<Rule>
         diag(cx, errors::EXPECTED_ITEM, found_span)
     } else if has(Rule::ident) {
         match prev {
-            _ if found.is_some_and(|f| f.kind == TokKind::Word) => diag(
-                cx,
-                errors::keyword_as_name(found.map_or("", |f| f.text(text))),
-                found_span,
-            ),
+            _ if found.is_some_and(|f| f.kind == TokKind::Word) => {
+                diag(cx, errors::keyword_as_name(found.map_or("", |f| f.text(text))), found_span)
+            }
             Some(p) => diag(cx, errors::expected_name_after(p.text(text)), found_span),
             None => diag(cx, errors::EXPECTED_NAME, found_span),
         }

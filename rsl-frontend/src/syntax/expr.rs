@@ -95,10 +95,7 @@ pub(crate) struct TooDeep(pub Span);
 
 impl Built {
     pub fn leaf(kind: ExprKind, span: Span) -> Built {
-        Built {
-            expr: Expr { kind, span },
-            depth: 1,
-        }
+        Built { expr: Expr { kind, span }, depth: 1 }
     }
 
     /// A node above children of height at most `child_depth`.
@@ -112,10 +109,7 @@ impl Built {
         if depth > limit {
             return Err(TooDeep(span));
         }
-        Ok(Built {
-            expr: Expr { kind, span },
-            depth,
-        })
+        Ok(Built { expr: Expr { kind, span }, depth })
     }
 }
 
@@ -161,12 +155,7 @@ pub(crate) struct SeqBuilder {
 
 impl SeqBuilder {
     pub fn new(limit: u32) -> SeqBuilder {
-        SeqBuilder {
-            operands: Vec::new(),
-            ops: Vec::new(),
-            limit,
-            bad_targets: Vec::new(),
-        }
+        SeqBuilder { operands: Vec::new(), ops: Vec::new(), limit, bad_targets: Vec::new() }
     }
 
     pub fn operand(&mut self, b: Box<Built>) {
@@ -192,10 +181,7 @@ impl SeqBuilder {
         while !self.ops.is_empty() {
             self.reduce()?;
         }
-        let built = self
-            .operands
-            .pop()
-            .expect("the grammar gives one more operand than operators");
+        let built = self.operands.pop().expect("the grammar gives one more operand than operators");
         Ok((built, self.bad_targets))
     }
 
@@ -206,21 +192,15 @@ impl SeqBuilder {
         let span = lhs.expr.span.to(rhs.expr.span);
         let mut child = lhs.depth.max(rhs.depth);
         let kind = match op {
-            Infix::Binary(op) => ExprKind::Binary {
-                op,
-                lhs: Box::new(lhs.expr),
-                rhs: Box::new(rhs.expr),
-            },
+            Infix::Binary(op) => {
+                ExprKind::Binary { op, lhs: Box::new(lhs.expr), rhs: Box::new(rhs.expr) }
+            }
             Infix::Assign(op) => {
                 if !is_assignable(&lhs.expr) {
                     let is_cast = matches!(lhs.expr.kind, ExprKind::Cast { .. });
                     self.bad_targets.push((lhs.expr.span, is_cast));
                 }
-                ExprKind::Assign {
-                    op,
-                    target: Box::new(lhs.expr),
-                    value: Box::new(rhs.expr),
-                }
+                ExprKind::Assign { op, target: Box::new(lhs.expr), value: Box::new(rhs.expr) }
             }
             Infix::Ternary(then) => {
                 child = child.max(then.depth);

@@ -42,10 +42,7 @@ pub(crate) fn split(tokens: &[Token], src: &str) -> Vec<Piece> {
                 }
                 "}" if braces == 0 => {
                     if i > start {
-                        pieces.push(Piece::Item {
-                            first: start,
-                            end: i,
-                        });
+                        pieces.push(Piece::Item { first: start, end: i });
                     }
                     pieces.push(Piece::UnmatchedClose { at: i });
                     start = i + 1;
@@ -64,20 +61,14 @@ pub(crate) fn split(tokens: &[Token], src: &str) -> Vec<Piece> {
             }
         }
         if let Some(last) = end_after {
-            pieces.push(Piece::Item {
-                first: start,
-                end: last + 1,
-            });
+            pieces.push(Piece::Item { first: start, end: last + 1 });
             start = last + 1;
             i = last;
         }
         i += 1;
     }
     if start < tokens.len() {
-        pieces.push(Piece::Item {
-            first: start,
-            end: tokens.len(),
-        });
+        pieces.push(Piece::Item { first: start, end: tokens.len() });
     }
     pieces
 }
@@ -104,11 +95,7 @@ mod tests {
     fn splits_at_closing_braces_and_top_level_semicolons() {
         assert_eq!(
             items("plugin \"a\"; surface s(float a = 1; float b = 2) { x; } class c() {};"),
-            [
-                "plugin \"a\";",
-                "surface s(float a = 1; float b = 2) { x; }",
-                "class c() {};"
-            ]
+            ["plugin \"a\";", "surface s(float a = 1; float b = 2) { x; }", "class c() {};"]
         );
         assert_eq!(items("f() { } } g() { }"), ["f() { }", "<}>", "g() { }"]);
         // An unclosed `(` is forgiven at the next `{`.

@@ -87,9 +87,7 @@ impl Lexed {
 
 /// Two-character operators (tried before the one-character ones). `++` and `--` are not RSL
 /// operators: they lex as two tokens, so `a--b` is `a - -b`.
-const PUNCT2: [&str; 11] = [
-    "&&", "||", "==", "!=", "<=", ">=", "+=", "-=", "*=", "/=", "->",
-];
+const PUNCT2: [&str; 11] = ["&&", "||", "==", "!=", "<=", ">=", "+=", "-=", "*=", "/=", "->"];
 const PUNCT1: &[u8] = b"()[]{},;?:+-*/^.!<>=";
 
 /// Splits `src` into tokens. Never fails: errors are collected and lexing goes on after them.
@@ -100,11 +98,7 @@ pub(crate) fn lex(src: &str) -> Lexed {
     // True while only white space has been seen since the start of the line.
     let mut line_start = true;
     let err = |out: &mut Lexed, kind, lo: usize, hi: usize| {
-        out.errors.push(LexError {
-            kind,
-            lo: lo as u32,
-            hi: hi as u32,
-        })
+        out.errors.push(LexError { kind, lo: lo as u32, hi: hi as u32 })
     };
     while i < b.len() {
         let c = b[i];
@@ -177,11 +171,7 @@ pub(crate) fn lex(src: &str) -> Lexed {
                     if c == b'\'' && end == start + 2 {
                         err(&mut out, LexErrorKind::EmptyChar, start, end);
                     } else {
-                        let kind = if c == b'"' {
-                            TokKind::Str
-                        } else {
-                            TokKind::Char
-                        };
+                        let kind = if c == b'"' { TokKind::Str } else { TokKind::Char };
                         push(&mut out, kind, start, end);
                     }
                 }
@@ -216,11 +206,7 @@ pub(crate) fn lex(src: &str) -> Lexed {
 }
 
 fn push(out: &mut Lexed, kind: TokKind, lo: usize, hi: usize) {
-    out.tokens.push(Token {
-        kind,
-        lo: lo as u32,
-        hi: hi as u32,
-    });
+    out.tokens.push(Token { kind, lo: lo as u32, hi: hi as u32 });
 }
 
 fn line_end(b: &[u8], mut i: usize) -> usize {
@@ -231,10 +217,7 @@ fn line_end(b: &[u8], mut i: usize) -> usize {
 }
 
 fn find(b: &[u8], from: usize, pat: &[u8]) -> Option<usize> {
-    b.get(from..)?
-        .windows(pat.len())
-        .position(|w| w == pat)
-        .map(|p| p + from)
+    b.get(from..)?.windows(pat.len()).position(|w| w == pat).map(|p| p + from)
 }
 
 /// End (exclusive) of a string or character literal starting at `i`, or `None` when a newline
@@ -292,11 +275,7 @@ fn int_suffix(b: &[u8], i: usize) -> usize {
         1 + long(&rest[1..])
     } else {
         let l = long(rest);
-        if l > 0 {
-            l + usize::from(rest.get(l).is_some_and(is_u))
-        } else {
-            0
-        }
+        if l > 0 { l + usize::from(rest.get(l).is_some_and(is_u)) } else { 0 }
     }
 }
 
@@ -357,23 +336,15 @@ mod tests {
     fn splits_operators_numbers_and_names() {
         assert_eq!(
             texts("a->b += 1.5e-3f; x<=y&&!z"),
-            [
-                "a", "->", "b", "+=", "1.5e-3f", ";", "x", "<=", "y", "&&", "!", "z"
-            ]
+            ["a", "->", "b", "+=", "1.5e-3f", ";", "x", "<=", "y", "&&", "!", "z"]
         );
         assert_eq!(texts("a--b"), ["a", "-", "-", "b"]);
-        assert_eq!(
-            texts("0x1Fu .5 1. 017 0x1.8p3"),
-            ["0x1Fu", ".5", "1.", "017", "0x1.8p3"]
-        );
+        assert_eq!(texts("0x1Fu .5 1. 017 0x1.8p3"), ["0x1Fu", ".5", "1.", "017", "0x1.8p3"]);
     }
 
     #[test]
     fn skips_comments_and_hash_lines() {
-        assert_eq!(
-            texts("#pragma x\na /* b */ c // d\n  # line 3\ne"),
-            ["a", "c", "e"]
-        );
+        assert_eq!(texts("#pragma x\na /* b */ c // d\n  # line 3\ne"), ["a", "c", "e"]);
         let l = lex("a # b");
         assert_eq!(l.errors[0].kind, LexErrorKind::StrayHash);
     }

@@ -18,12 +18,7 @@ pub(crate) struct Issue {
 
 impl Issue {
     fn whole(is_error: bool, message: String, text: &str) -> Issue {
-        Issue {
-            is_error,
-            message,
-            lo: 0,
-            hi: text.len() as u32,
-        }
+        Issue { is_error, message, lo: 0, hi: text.len() as u32 }
     }
 }
 
@@ -74,11 +69,7 @@ fn hex_value(body: &str) -> f64 {
             v += f64::from(c.to_digit(16).unwrap_or(0)) * scale;
             scale /= 16.0;
         }
-        let e: i32 = exp.parse().unwrap_or(if exp.starts_with('-') {
-            i32::MIN
-        } else {
-            i32::MAX
-        });
+        let e: i32 = exp.parse().unwrap_or(if exp.starts_with('-') { i32::MIN } else { i32::MAX });
         v * 2f64.powi(e)
     } else {
         fold_digits(body.trim_end_matches(['u', 'U', 'l', 'L']), 16.0)
@@ -86,9 +77,9 @@ fn hex_value(body: &str) -> f64 {
 }
 
 fn fold_digits(digits: &str, radix: f64) -> f64 {
-    digits.chars().fold(0.0, |acc, c| {
-        acc * radix + f64::from(c.to_digit(radix as u32).unwrap_or(0))
-    })
+    digits
+        .chars()
+        .fold(0.0, |acc, c| acc * radix + f64::from(c.to_digit(radix as u32).unwrap_or(0)))
 }
 
 fn octal_value(digits: &str) -> Option<f64> {

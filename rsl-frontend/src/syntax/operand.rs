@@ -97,9 +97,7 @@ fn expr_impl(cx: &mut Ctx, p: Pair<'_, Rule>, for_init: bool) -> Res<Box<Built>>
         match q.as_rule() {
             Rule::neg | Rule::not | Rule::cast => prefixes.push(q),
             Rule::index | Rule::member => {
-                let base = current
-                    .take()
-                    .expect("a postfix operator follows a primary");
+                let base = current.take().expect("a postfix operator follows a primary");
                 current = Some(postfix(cx, base, q)?);
             }
             Rule::binop | Rule::assign_op | Rule::ternary_op => {
@@ -156,20 +154,11 @@ fn apply_prefixes(
     mut b: Box<Built>,
 ) -> Res<Box<Built>> {
     while let Some(q) = prefixes.pop() {
-        let Built {
-            expr: operand,
-            depth,
-        } = *b;
+        let Built { expr: operand, depth } = *b;
         let span = cx.span(&q).to(operand.span);
         let kind = match q.as_rule() {
-            Rule::neg => ExprKind::Unary {
-                op: UnaryOp::Neg,
-                expr: Box::new(operand),
-            },
-            Rule::not => ExprKind::Unary {
-                op: UnaryOp::Not,
-                expr: Box::new(operand),
-            },
+            Rule::neg => ExprKind::Unary { op: UnaryOp::Neg, expr: Box::new(operand) },
+            Rule::not => ExprKind::Unary { op: UnaryOp::Not, expr: Box::new(operand) },
             _ => {
                 let mut ty = TypeName::Float;
                 let mut space = None;
@@ -180,11 +169,7 @@ fn apply_prefixes(
                         _ => {}
                     }
                 }
-                ExprKind::Cast {
-                    ty,
-                    space,
-                    expr: Box::new(operand),
-                }
+                ExprKind::Cast { ty, space, expr: Box::new(operand) }
             }
         };
         b = node(cx, kind, span, depth)?;
@@ -193,10 +178,7 @@ fn apply_prefixes(
 }
 
 fn ident(cx: &Ctx, p: &Pair<'_, Rule>) -> Ident {
-    Ident {
-        name: p.as_str().to_string(),
-        span: cx.span(p),
-    }
+    Ident { name: p.as_str().to_string(), span: cx.span(p) }
 }
 
 fn primary(cx: &mut Ctx, p: Pair<'_, Rule>) -> Res<Box<Built>> {
@@ -262,10 +244,8 @@ fn paren_node(cx: &mut Ctx, mut items: Vec<Expr>, span: Span, depth: u32) -> Res
 fn postfix(cx: &mut Ctx, base: Box<Built>, p: Pair<'_, Rule>) -> Res<Box<Built>> {
     let span = base.expr.span.to(cx.span(&p));
     if p.as_rule() == Rule::index {
-        let e = p
-            .into_inner()
-            .find(|q| q.as_rule() == Rule::expr)
-            .expect("index has its expression");
+        let e =
+            p.into_inner().find(|q| q.as_rule() == Rule::expr).expect("index has its expression");
         let index = expr(cx, e)?;
         return index_node(cx, base, index, span);
     }
@@ -291,10 +271,7 @@ fn postfix(cx: &mut Ctx, base: Box<Built>, p: Pair<'_, Rule>) -> Res<Box<Built>>
 #[inline(never)]
 fn index_node(cx: &mut Ctx, base: Box<Built>, index: Box<Built>, span: Span) -> Res<Box<Built>> {
     let depth = base.depth.max(index.depth);
-    let kind = ExprKind::Index {
-        base: Box::new(base.expr),
-        index: Box::new(index.expr),
-    };
+    let kind = ExprKind::Index { base: Box::new(base.expr), index: Box::new(index.expr) };
     node(cx, kind, span, depth)
 }
 
@@ -309,11 +286,7 @@ fn member_node(
 ) -> Res<Box<Built>> {
     let base = Box::new(base.expr);
     let kind = match args {
-        Some(args) => ExprKind::MethodCall {
-            base,
-            method: name,
-            args,
-        },
+        Some(args) => ExprKind::MethodCall { base, method: name, args },
         None => ExprKind::Member { base, member: name },
     };
     node(cx, kind, span, depth)

@@ -46,18 +46,13 @@ pub(crate) fn item_unit(cx: &mut Ctx, unit: Pair<'_, Rule>) -> Res<Vec<Item>> {
 }
 
 fn plugin(cx: &mut Ctx, p: Pair<'_, Rule>) -> StringLit {
-    let strings = p
-        .into_inner()
-        .find(|q| q.as_rule() == Rule::strings)
-        .expect("plugin_decl has its name");
+    let strings =
+        p.into_inner().find(|q| q.as_rule() == Rule::strings).expect("plugin_decl has its name");
     string_lit(cx, strings)
 }
 
 fn ident(cx: &Ctx, p: &Pair<'_, Rule>) -> Ident {
-    Ident {
-        name: p.as_str().to_string(),
-        span: cx.span(p),
-    }
+    Ident { name: p.as_str().to_string(), span: cx.span(p) }
 }
 
 fn shader_kind(word: &str) -> ShaderKind {
@@ -151,20 +146,12 @@ pub(crate) fn function(
 }
 
 fn access_of(word: &str) -> Access {
-    if word == "public" {
-        Access::Public
-    } else {
-        Access::Private
-    }
+    if word == "public" { Access::Public } else { Access::Private }
 }
 
 fn return_type_spec(cx: &Ctx, p: Pair<'_, Rule>) -> TypeSpec {
     let span = cx.span(&p);
-    let mut spec = TypeSpec {
-        class: None,
-        name: None,
-        span,
-    };
+    let mut spec = TypeSpec { class: None, name: None, span };
     for q in p.into_inner() {
         match q.as_rule() {
             Rule::storage => spec.class = Some(storage_class(q.as_str())),
@@ -203,12 +190,7 @@ fn class_def(cx: &mut Ctx, p: Pair<'_, Rule>) -> Res<(ClassDef, Vec<StringLit>)>
             _ => {}
         }
     }
-    let class = ClassDef {
-        name: name.expect("class_def has a name"),
-        params,
-        members,
-        span,
-    };
+    let class = ClassDef { name: name.expect("class_def has a name"), params, members, span };
     Ok((class, plugins))
 }
 
@@ -241,11 +223,7 @@ fn head(cx: &mut Ctx, p: Pair<'_, Rule>, dc: DeclContext) -> Head {
         access: Access::Default,
         is_extern: false,
         output: false,
-        ty: TypeSpec {
-            class: None,
-            name: None,
-            span,
-        },
+        ty: TypeSpec { class: None, name: None, span },
     };
     let mut class_word: Option<&str> = None;
     let mut seen: Vec<&str> = Vec::new();
@@ -289,10 +267,7 @@ fn check_missing_type(cx: &mut Ctx, ty: &TypeSpec, first_name: &Ident) {
         return;
     }
     if ty.class.is_some() {
-        cx.warning(
-            errors::missing_type_assume_float(&first_name.name),
-            first_name.span,
-        );
+        cx.warning(errors::missing_type_assume_float(&first_name.name), first_name.span);
     } else {
         cx.error(errors::missing_type(&first_name.name), first_name.span);
     }
@@ -321,14 +296,7 @@ pub(crate) fn param_list(cx: &mut Ctx, p: Pair<'_, Rule>, pc: ParamContext) -> R
                 }
                 _ => {}
             }
-            params.push(Param {
-                output: h.output,
-                ty: h.ty.clone(),
-                name,
-                array,
-                default,
-                span,
-            });
+            params.push(Param { output: h.output, ty: h.ty.clone(), name, array, default, span });
         }
     }
     Ok(params)
@@ -373,12 +341,7 @@ pub(crate) fn var_decl(cx: &mut Ctx, p: Pair<'_, Rule>, dc: DeclContext) -> Res<
         if vars.is_empty() {
             check_missing_type(cx, &h.ty, &name);
         }
-        vars.push(Declarator {
-            name,
-            array,
-            init,
-            span: dspan,
-        });
+        vars.push(Declarator { name, array, init, span: dspan });
     }
     Ok(Box::new(VarDecl {
         access: h.access,

@@ -107,10 +107,7 @@ impl Printer {
             StorageClass::Varying => "varying",
             StorageClass::Constant => "constant",
         });
-        let words: Vec<&str> = class
-            .into_iter()
-            .chain(t.name.map(TypeName::keyword))
-            .collect();
+        let words: Vec<&str> = class.into_iter().chain(t.name.map(TypeName::keyword)).collect();
         self.out.push_str(&words.join(" "));
     }
 
@@ -217,12 +214,7 @@ impl Printer {
                 self.out.push(')');
                 self.body(body, false);
             }
-            StmtKind::For {
-                init,
-                cond,
-                step,
-                body,
-            } => {
+            StmtKind::For { init, cond, step, body } => {
                 self.out.push_str("for (");
                 let parts = [init, cond, step];
                 for (i, part) in parts.iter().enumerate() {
@@ -250,11 +242,7 @@ impl Printer {
             StmtKind::Illuminance { args, body } => self.construct("illuminance", args, body),
             StmtKind::Illuminate { args, body } => self.construct("illuminate", args, body),
             StmtKind::Solar { args, body } => self.construct("solar", args, body),
-            StmtKind::Gather {
-                args,
-                body,
-                else_body,
-            } => {
+            StmtKind::Gather { args, body, else_body } => {
                 self.out.push_str("gather");
                 self.args(args);
                 self.body(body, else_body.is_some());
@@ -474,18 +462,11 @@ fn takes_dangling_else(s: &Stmt) -> bool {
     let mut s = s;
     loop {
         s = match &s.kind {
-            StmtKind::If {
-                else_body: None, ..
+            StmtKind::If { else_body: None, .. } | StmtKind::Gather { else_body: None, .. } => {
+                return true;
             }
-            | StmtKind::Gather {
-                else_body: None, ..
-            } => return true,
-            StmtKind::If {
-                else_body: Some(e), ..
-            }
-            | StmtKind::Gather {
-                else_body: Some(e), ..
-            } => e,
+            StmtKind::If { else_body: Some(e), .. }
+            | StmtKind::Gather { else_body: Some(e), .. } => e,
             StmtKind::While { body, .. }
             | StmtKind::For { body, .. }
             | StmtKind::Illuminance { body, .. }

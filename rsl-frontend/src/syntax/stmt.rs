@@ -108,10 +108,7 @@ fn local_function(cx: &mut Ctx, p: Pair<'_, Rule>, span: Span) -> Res<Box<Stmt>>
 /// Appends the arm `cond` / `body`.
 #[inline(never)]
 fn push_arm(arms: &mut Vec<IfArm>, cond: Box<Expr>, body: Box<Stmt>) {
-    arms.push(IfArm {
-        cond: *cond,
-        body: *body,
-    });
+    arms.push(IfArm { cond: *cond, body: *body });
 }
 
 /// Reads an arm's `expr` and `stmt` children (of `if_stmt` or `else_if`), appending the arm.
@@ -158,10 +155,7 @@ fn make_if(arms: Vec<IfArm>, else_body: Option<Box<Stmt>>, span: Span) -> Box<St
 }
 
 fn else_body(cx: &mut Ctx, p: Pair<'_, Rule>) -> Res<Box<Stmt>> {
-    let s = p
-        .into_inner()
-        .find(|q| q.as_rule() == Rule::stmt)
-        .expect("else has a body");
+    let s = p.into_inner().find(|q| q.as_rule() == Rule::stmt).expect("else has a body");
     stmt(cx, s)
 }
 
@@ -175,11 +169,7 @@ fn while_stmt(cx: &mut Ctx, p: Pair<'_, Rule>, span: Span) -> Res<Box<Stmt>> {
             _ => {}
         }
     }
-    Ok(make_while(
-        cond.expect("while has a condition"),
-        body.expect("while has a body"),
-        span,
-    ))
+    Ok(make_while(cond.expect("while has a condition"), body.expect("while has a body"), span))
 }
 
 #[inline(never)]
@@ -202,11 +192,8 @@ fn for_stmt(cx: &mut Ctx, p: Pair<'_, Rule>, span: Span) -> Res<Box<Stmt>> {
             _ => continue,
         };
         if let Some(e) = q.into_inner().next() {
-            parts[slot] = Some(if slot == 0 {
-                expr_in_for_init(cx, e)?
-            } else {
-                expr_boxed(cx, e)?
-            });
+            parts[slot] =
+                Some(if slot == 0 { expr_in_for_init(cx, e)? } else { expr_boxed(cx, e)? });
         }
     }
     Ok(make_for(parts, body.expect("for has a body"), span))
@@ -215,15 +202,7 @@ fn for_stmt(cx: &mut Ctx, p: Pair<'_, Rule>, span: Span) -> Res<Box<Stmt>> {
 #[inline(never)]
 fn make_for(parts: [Option<Box<Expr>>; 3], body: Box<Stmt>, span: Span) -> Box<Stmt> {
     let [init, cond, step] = parts.map(|p| p.map(|e| *e));
-    make(
-        StmtKind::For {
-            init,
-            cond,
-            step,
-            body,
-        },
-        span,
-    )
+    make(StmtKind::For { init, cond, step, body }, span)
 }
 
 fn return_stmt(cx: &mut Ctx, p: Pair<'_, Rule>, span: Span) -> Res<Box<Stmt>> {
@@ -261,10 +240,7 @@ fn loop_level(cx: &mut Ctx, p: Pair<'_, Rule>, keyword: &str) -> Option<LoopLeve
         && value <= f64::from(u32::MAX)
         && issues.iter().all(|i| !i.is_error);
     if whole {
-        Some(LoopLevel {
-            value: value as u32,
-            span,
-        })
+        Some(LoopLevel { value: value as u32, span })
     } else {
         cx.error(errors::bad_loop_level(keyword), span);
         None
@@ -306,11 +282,7 @@ fn make_construct(
         Rule::illuminance_stmt => StmtKind::Illuminance { args, body },
         Rule::illuminate_stmt => StmtKind::Illuminate { args, body },
         Rule::solar_stmt => StmtKind::Solar { args, body },
-        _ => StmtKind::Gather {
-            args,
-            body,
-            else_body,
-        },
+        _ => StmtKind::Gather { args, body, else_body },
     };
     make(kind, span)
 }

@@ -79,6 +79,13 @@ pub fn area(p: &Wide3, g: &Grid) -> Wide {
     })
 }
 
+/// The filter width of `x` over one shading element: `|Du(x) du| + |Dv(x) dv|`.
+pub fn filterwidth(x: &Wide, g: &Grid) -> Wide {
+    let (a, b) = (du(x, g), dv(x, g));
+    let step = |v: &[f32], k: usize| v.get(k).copied().unwrap_or(0.0);
+    Wide::from_fn(x.len(), |k| (a.at(k) * step(&g.du, k)).abs() + (b.at(k) * step(&g.dv, k)).abs())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -10,7 +10,7 @@
 mod deriv;
 mod ops;
 
-pub use deriv::{area, calculatenormal, deriv, deriv3, du, du3, dv, dv3};
+pub use deriv::{area, calculatenormal, deriv, deriv3, du, du3, dv, dv3, filterwidth};
 
 use glam::Vec3;
 

@@ -1,0 +1,271 @@
+//! Lighting constructs: `illuminance` on the surface side (a loop over the lights evaluated
+//! once per grid, masked per light by where it shines and by the cone), the implicit loops of
+//! `ambient`, `diffuse`, `specular` and `phong`, and `illuminate` / `solar` in light shaders.
+
+use proc_macro2::{Ident, TokenStream};
+use quote::quote;
+use rsl_frontend::ir::{Arg, Block, ExprId, Illuminance};
+use rsl_frontend::source::Span;
+
+use crate::em::{Em, Frame, Mode, Val};
+use crate::error::{EmitError, Result};
+use crate::names;
+use crate::shape::Shape;
+
+impl Em<'_, '_> {
+    /// The light set evaluated at the grid's own varying global `field` (before the fused
+    /// loop; one per segment and field).
+    fn lightset_at_field(&mut self, field: &'static str) -> Ident {
+        if let Some((_, id)) = self.lightsets.iter().find(|(f, _)| *f == field) {
+            return id.clone();
+        }
+        let id = self.fresh("ls");
+        self.lightsets.push((field, id.clone()));
+        id
+    }
+
+    /// Light samples for an explicit position at grid level (`pos` is a grid-wide value).
+    fn lightset_at(&mut self, pos: Val, overrides: TokenStream, refresh: bool) -> Ident {
+        let id = self.fresh("ls");
+        let p = self.fresh("ps");
+        let ts = pos.ts;
+        let refresh = if refresh { quote!(ctx.refresh_lights();) } else { quote!() };
+        self.push(quote!(
+            let #p = (#ts).to_triples();
+            #refresh
+            let #id = rt::illum::LightSet::new(ctx.light_samples(g, &#p, &#overrides));
+        ));
+        id
+    }
+
+    /// The light set the lighting shadeops use: at P.
+    fn lightset_p(&mut self, span: Span) -> Result<Ident> {
+        if self.mode == Mode::Gang {
+            return Ok(self.lightset_at_field("p"));
+        }
+        if self.mode != Mode::Grid {
+            return Err(EmitError::internal("lighting in uniform code"));
+        }
+        let p = match self.cx.global_var("P") {
+            Some(v) if self.seg_vars.contains(&v) => self.read_var(v, span)?,
+            _ => self.grid_global("p", Shape::T, span)?,
+        };
+        Ok(self.lightset_at(p, quote!([]), false))
+    }
+
+    pub(crate) fn lighting(&mut self, name: &str, args: &[Arg], span: Span) -> Result<Val> {
+        self.need_varying(span)?;
+        let ls = self.lightset_p(span)?;
+        let mut vals = Vec::new();
+        for a in args {
+            match a {
+                Arg::Value(e) => {
+                    let v = self.expr(*e)?;
+                    vals.push(self.as_float(v));
+                }
+                Arg::Out(_) => return Err(EmitError::internal("lighting output argument")),
+            }
+        }
+        let p = self.point();
+        let f = names::ident(&format!("{name}_at"));
+        let v = self.map(Shape::T, &vals, span, |a| quote!(rt::illum::#f(&#ls, #p #(, #a)*)))?;
+        // A lane loop even when every argument is uniform: the lights differ per point.
+        if v.vary {
+            Ok(v)
+        } else {
+            let body = v.ts;
+            Ok(Val::new(self.lanes_fn(Shape::T, body, span)?, Shape::T, true))
+        }
+    }
+
+    /// The cone test of a light direction `l` (a bound lane value) as a mask, or the current
+    /// lanes when there is no cone.
+    fn cone_mask(
+        &mut self,
+        l: &Ident,
+        cone: Option<(Val, Val)>,
+        span: Span,
+    ) -> Result<Option<TokenStream>> {
+        let Some((axis, angle)) = cone else { return Ok(None) };
+        let ca = self.map(Shape::F, &[angle], span, |a| {
+            let a = &a[0];
+            quote!(#a.cos())
+        })?;
+        let ids = self.bind(&[axis.clone(), ca.clone()]);
+        let (ax, c) = (self.lane(&ids[0], &axis), self.lane(&ids[1], &ca));
+        let body = quote!(rt::illum::in_cone(#l.lane(__l), #ax, #c));
+        Ok(Some(self.lanes_fn(Shape::B, body, span)?))
+    }
+
+    fn cone_vals(&mut self, cone: Option<(ExprId, ExprId)>) -> Result<Option<(Val, Val)>> {
+        Ok(match cone {
+            Some((a, b)) => {
+                let a = self.expr(a)?;
+                let b = self.expr(b)?;
+                Some((a, self.as_float(b)))
+            }
+            None => None,
+        })
+    }
+
+    pub(crate) fn illuminance(&mut self, il: &Illuminance) -> Result<()> {
+        let span = self.span_of(il.position);
+        self.need_varying(span)?;
+        let cat = match il.category {
+            Some(c) => {
+                let v = self.expr(c)?;
+                if v.shape != Shape::S || v.vary {
+                    return Err(EmitError::internal("a non-uniform illuminance category"));
+                }
+                let ts = v.ts;
+                quote!(#ts)
+            }
+            None => quote!(::std::string::String::new()),
+        };
+        let ls = if self.mode == Mode::Gang {
+            // The planner put this here only for a plain, unwritten global position.
+            let field = match self.body.exprs.get(il.position.0 as usize).map(|e| &e.kind) {
+                Some(rsl_frontend::ir::ExprKind::Var(v)) => {
+                    let name = &self.cx.var(*v)?.name;
+                    crate::shape::global_field(name).map(|f| f.0)
+                }
+                _ => None,
+            }
+            .ok_or_else(|| EmitError::internal("illuminance position in a fused loop"))?;
+            if il.refresh {
+                return Err(EmitError::unsupported(
+                    "\"lightcache\", \"refresh\" in a fused loop",
+                    span,
+                ));
+            }
+            self.lightset_at_field(field)
+        } else {
+            let pos = self.expr(il.position)?;
+            let pos = self.vary(pos, span)?;
+            let mut ov = Vec::new();
+            for (name, e) in &il.send {
+                let v = self.expr(*e)?;
+                let v = self.as_float(v);
+                let ts = &v.ts;
+                let value = match (v.shape, v.vary) {
+                    (Shape::F, false) => quote!(rt::value::Value::Float(#ts)),
+                    (Shape::T, false) => quote!(rt::value::Value::Triple(#ts)),
+                    (Shape::S, false) => quote!(rt::value::Value::String(#ts)),
+                    (Shape::M, false) => quote!(rt::value::Value::Matrix(#ts)),
+                    (Shape::F, true) => quote!(rt::value::Value::VaryingFloat((#ts).0)),
+                    (Shape::T, true) => quote!(rt::value::Value::VaryingTriple((#ts).to_triples())),
+                    _ => return Err(EmitError::unsupported("this message value", span)),
+                };
+                ov.push(quote!((::std::string::String::from(#name), #value)));
+            }
+            self.lightset_at(pos, quote!(vec![#(#ov),*]), il.refresh)
+        };
+        let cone = self.cone_vals(il.cone)?;
+        let (cat_id, e, s) = (self.fresh("cat"), self.fresh("e"), self.fresh("s"));
+        let exec = self.exec().ok_or_else(|| EmitError::internal("no mask"))?;
+        self.push(quote!(let #cat_id: ::std::string::String = #cat; let #e = #exec;));
+        let (l, cl, ol, lit) =
+            (self.fresh("L"), self.fresh("Cl"), self.fresh("Ol"), self.fresh("lit"));
+        let m = self.fresh("m");
+        let fetch = match self.mode {
+            Mode::Gang => quote!(rt::illum::lanes::<GANG_W>(#s, __base)),
+            _ => quote!(rt::illum::wide(#s, __n)),
+        };
+        let saved_light = self.light.replace(s.clone());
+        let inner = self.block_with(|em| {
+            let cone_m = em.cone_mask(&l, cone, span)?;
+            let (ec, litc) = (em.copy(quote!(#e)), em.copy(quote!(#lit)));
+            let mask = match cone_m {
+                Some(c) => quote!(#ec & #litc & #c),
+                None => quote!(#ec & #litc),
+            };
+            em.push(quote!(let mut #m = #mask; if #m.none() { continue; }));
+            em.frames.push(Frame { ident: m.clone(), base: false });
+            let r = (|| {
+                for (var, src) in [(il.l, &l), (il.cl, &cl), (il.ol, &ol)] {
+                    let v = Val::new(em.copy(quote!(#src)), Shape::T, true);
+                    em.assign_var(var, v, span)?;
+                }
+                for (name, var) in &il.receive {
+                    let _ = em.light_param(&s, quote!(#name), *var, span)?;
+                }
+                em.block(&il.body)
+            })();
+            em.frames.pop();
+            r
+        });
+        self.light = saved_light;
+        let inner = inner?;
+        self.push(quote!(
+            for #s in #ls.iter() {
+                if !rt::illum::takes_part(ctx, #s, &#cat_id) { continue; }
+                let (#l, #cl, #ol, #lit) = #fetch;
+                #inner
+            }
+        ));
+        Ok(())
+    }
+
+    /// `illuminate(position [, axis, angle])` (`position` given) or `solar([axis, angle])`.
+    pub(crate) fn illuminate(
+        &mut self,
+        position: Option<ExprId>,
+        cone: Option<(ExprId, ExprId)>,
+        body: &Block,
+    ) -> Result<()> {
+        let span = position.map(|p| self.span_of(p)).unwrap_or(self.cx.unit.span);
+        self.need_varying(span)?;
+        let lvar =
+            self.cx.light_l.ok_or_else(|| EmitError::internal("illuminate outside a light"))?;
+        let cone = self.cone_vals(cone)?;
+        let l = self.fresh("L");
+        let dir = match (position, &cone) {
+            (Some(p), _) => {
+                let pos = self.expr(p)?;
+                let ps = self.grid_global("ps", Shape::T, span)?;
+                let (a, b) = (ps.ts, pos.ts);
+                Val::new(quote!((#a - #b)), Shape::T, true)
+            }
+            // Light from a direction: L is the axis (or, with no axis, straight onto each point
+            // along its normal, so that every point receives it head-on).
+            (None, Some((axis, _))) => self.vary(axis.clone(), span)?,
+            (None, None) => {
+                let n = self.grid_global("n", Shape::T, span)?;
+                let ts = n.ts;
+                Val::new(quote!((-(#ts))), Shape::T, true)
+            }
+        };
+        let dts = dir.ts;
+        self.push(quote!(let #l = #dts;));
+        let inside = match (position, cone) {
+            (Some(_), Some(c)) => self.cone_mask(&l, Some(c), span)?,
+            _ => None,
+        };
+        let exec = self.exec().ok_or_else(|| EmitError::internal("no mask"))?;
+        let m = self.fresh("m");
+        let mask = match inside {
+            Some(c) => quote!(#exec & #c),
+            None => exec,
+        };
+        let p = self.point();
+        let lanes = self.lanes();
+        self.push(quote!(
+            let mut #m = #mask;
+            for __l in #lanes {
+                if #m.0[__l] {
+                    if let Some(__x) = __lit.get_mut(#p) { *__x = true; }
+                }
+            }
+        ));
+        self.frames.push(Frame { ident: m.clone(), base: false });
+        let r = (|| {
+            let lv = Val::new(self.copy(quote!(#l)), Shape::T, true);
+            self.assign_var(lvar, lv, span)?;
+            let inner = self.block_with(|em| em.block(body))?;
+            self.push(quote!(if #m.any() #inner));
+            Ok(())
+        })();
+        self.frames.pop();
+        r
+    }
+}

@@ -1,0 +1,305 @@
+//! The body of a shader's entry point: the per-grid prelude (uniform locals, grid arrays),
+//! the segments in order (uniform code, fused gang loops, grid-level statements) and the
+//! epilogue (uniform globals and output parameters written back).
+
+use proc_macro2::TokenStream;
+use quote::quote;
+use rsl_frontend::ir::{Body, VarId, VarRole};
+use rsl_frontend::sema::types::BaseType;
+use rsl_frontend::source::Span;
+
+use crate::em::{Em, Mode};
+use crate::error::{EmitError, Result};
+use crate::names;
+use crate::plan::{Seg, SegKind};
+use crate::shape::Shape;
+use crate::store::{Store, converted_space};
+use crate::unit::UnitCx;
+
+/// The uniform zero of a shape.
+pub(crate) fn zero(shape: Shape) -> TokenStream {
+    match shape {
+        Shape::F | Shape::B | Shape::Void => quote!(0.0f32),
+        Shape::T => quote!(rt::glam::Vec3::ZERO),
+        Shape::M => quote!(rt::glam::Mat4::ZERO),
+        Shape::S => quote!(::std::string::String::new()),
+    }
+}
+
+/// The Rust type of a uniform value of a shape.
+pub(crate) fn uty(shape: Shape) -> TokenStream {
+    match shape {
+        Shape::F | Shape::B | Shape::Void => quote!(f32),
+        Shape::T => quote!(rt::glam::Vec3),
+        Shape::M => quote!(rt::glam::Mat4),
+        Shape::S => quote!(::std::string::String),
+    }
+}
+
+fn var_shape(cx: &UnitCx, id: VarId, span: Span) -> Result<Shape> {
+    let var = cx.var(id)?;
+    if var.ty.is_array() {
+        return Err(EmitError::unsupported("arrays", span));
+    }
+    Shape::of(var.ty)
+        .ok_or_else(|| EmitError::unsupported(format!("values of type {}", var.ty), span))
+}
+
+fn param_field(cx: &UnitCx, id: VarId) -> Result<proc_macro2::Ident> {
+    Ok(names::field(&cx.var(id)?.name))
+}
+
+/// A parameter's value converted from its space to current space (uniform `v`).
+fn to_current(
+    base: Option<BaseType>,
+    space: &str,
+    v: TokenStream,
+    site: &TokenStream,
+) -> TokenStream {
+    let m = quote!(rt::spaces::to_current(ctx, #space, #site));
+    match base {
+        Some(BaseType::Vector) => quote!(rt::ops::matrix::transform_vector(#m, #v)),
+        Some(BaseType::Normal) => {
+            quote!(rt::ops::matrix::transform_normal_by(rt::spaces::normal_matrix(ctx, #m, #site), #v))
+        }
+        _ => quote!(rt::ops::matrix::transform_point(#m, #v)),
+    }
+}
+
+/// Declarations at the top of the entry point.
+fn prelude(cx: &UnitCx, segs: &[Seg]) -> Result<Vec<TokenStream>> {
+    let span = cx.unit.span;
+    let site = cx.site_lit(span);
+    let mut out = Vec::new();
+    for (i, var) in cx.vars.iter().enumerate() {
+        let id = VarId(i as u32);
+        let touched = segs.iter().any(|s| s.uses.touches(id));
+        let output = matches!(var.role, VarRole::Param { index } if cx.unit.params.get(index as usize).is_some_and(|p| p.output));
+        if !touched && !output {
+            continue;
+        }
+        let local = names::local(id.0, &var.name);
+        let arr = names::array(id.0, &var.name);
+        let space = match var.role {
+            VarRole::Param { index } => cx
+                .unit
+                .params
+                .get(index as usize)
+                .and_then(|p| converted_space(p, var.ty.is_point_like()))
+                .map(str::to_string),
+            _ => None,
+        };
+        match cx.store[i] {
+            Store::Uniform => {
+                let shape = var_shape(cx, id, span)?;
+                let t = uty(shape);
+                let init = match var.role {
+                    VarRole::Param { .. } => {
+                        let f = param_field(cx, id)?;
+                        let v = quote!(self.#f.clone());
+                        match &space {
+                            Some(s) => to_current(var.ty.base(), s, v, &site),
+                            None => v,
+                        }
+                    }
+                    _ => zero(shape),
+                };
+                out.push(quote!(let mut #local: #t = #init;));
+            }
+            Store::UniformGlobal(field) => {
+                let f = names::ident(field);
+                let shape = var_shape(cx, id, span)?;
+                let t = uty(shape);
+                out.push(quote!(let mut #local: #t = g.#f;));
+            }
+            Store::Array => {
+                let shape = var_shape(cx, id, span)?;
+                let init = match (var.role, shape) {
+                    (VarRole::Param { .. }, Shape::F) => {
+                        let f = param_field(cx, id)?;
+                        quote!(self.#f.to_vec(__n))
+                    }
+                    (VarRole::Param { .. }, Shape::T) => {
+                        let f = param_field(cx, id)?;
+                        match &space {
+                            Some(s) => {
+                                let conv = to_current(var.ty.base(), s, quote!(__p), &site);
+                                quote!(self.#f.map(|__p| #conv).to_triples(__n))
+                            }
+                            None => quote!(self.#f.to_triples(__n)),
+                        }
+                    }
+                    (_, Shape::F) => quote!(::std::vec![0.0f32; __n]),
+                    (_, Shape::T) => quote!(rt::grid::Triples::splat(__n, rt::glam::Vec3::ZERO)),
+                    (_, s) => return Err(crate::em::unsupported_varying(s, span)),
+                };
+                out.push(quote!(let mut #arr = #init;));
+            }
+            _ => {}
+        }
+    }
+    Ok(out)
+}
+
+/// Where a varying variable's values live outside the segment (`&g.p`, `&a3_h`), if anywhere.
+fn backing(cx: &UnitCx, id: VarId) -> Result<Option<TokenStream>> {
+    let var = cx.var(id)?;
+    Ok(match cx.store[id.0 as usize] {
+        Store::Global(field) => {
+            let f = names::ident(field);
+            Some(quote!(g.#f))
+        }
+        Store::Array => {
+            let a = names::array(id.0, &var.name);
+            Some(quote!(#a))
+        }
+        _ => None,
+    })
+}
+
+fn segment(cx: &UnitCx, body: &Body, seg: &Seg) -> Result<TokenStream> {
+    let span = cx.unit.span;
+    let mode = match seg.kind {
+        SegKind::Uniform => Mode::Uniform,
+        SegKind::Gang => Mode::Gang,
+        SegKind::Grid => Mode::Grid,
+    };
+    let mut em = Em::new(cx, body, mode);
+    em.seg_vars = seg.uses.all().collect();
+    for s in &seg.stmts {
+        em.stmt(s)?;
+    }
+    let stmts = std::mem::take(&mut em.out);
+    if mode == Mode::Uniform {
+        return Ok(quote!(#(#stmts)*));
+    }
+    let mut loads = Vec::new();
+    let mut stores = Vec::new();
+    let mut restore = Vec::new();
+    for id in seg.uses.all() {
+        let var = cx.var(id)?;
+        let local = names::local(id.0, &var.name);
+        match cx.store[id.0 as usize] {
+            Store::Uniform | Store::UniformGlobal(_) if seg.uses.writes.contains(&id) => {
+                restore.push(local);
+                continue;
+            }
+            Store::Global(_) | Store::Array | Store::Local | Store::ParamRead => {}
+            _ => continue,
+        }
+        let shape = var_shape(cx, id, span)?;
+        let ty = em.vty(shape, span)?;
+        let src = backing(cx, id)?;
+        let load = match (cx.store[id.0 as usize], &src, mode) {
+            (Store::ParamRead, _, Mode::Gang) => {
+                let f = param_field(cx, id)?;
+                quote!(self.#f.lanes::<GANG_W>(__base))
+            }
+            (Store::ParamRead, _, _) => {
+                let f = param_field(cx, id)?;
+                quote!(self.#f.wide(__n))
+            }
+            (_, Some(src), Mode::Gang) => quote!(<#ty>::load(&#src, __base)),
+            (_, Some(src), _) => quote!(<#ty>::load(&#src, __n)),
+            (_, None, _) => em.vzero(shape, span)?,
+        };
+        loads.push(quote!(let mut #local: #ty = #load;));
+        if let (Some(src), true) = (src, seg.uses.writes.contains(&id)) {
+            stores.push(match mode {
+                Mode::Gang => quote!(#local.store(&mut #src, __base, __tail);),
+                _ => quote!(#local.store(&mut #src);),
+            });
+        }
+    }
+    let lightsets: Vec<TokenStream> = em
+        .lightsets
+        .iter()
+        .map(|(field, id)| {
+            let f = names::ident(field);
+            quote!(let #id = rt::illum::LightSet::new(ctx.light_samples(g, &g.#f, &[]));)
+        })
+        .collect();
+    if mode == Mode::Grid {
+        return Ok(quote!({
+            #(#lightsets)*
+            let __all = rt::wide::WideMask::splat(true, __n);
+            #(#loads)*
+            #(#stmts)*
+            #(#stores)*
+        }));
+    }
+    let (save, restore) = if restore.is_empty() {
+        (quote!(), quote!())
+    } else {
+        (quote!(let __saved = (#(#restore.clone(),)*);), quote!((#(#restore,)*) = __saved.clone();))
+    };
+    Ok(quote!({
+        #(#lightsets)*
+        #save
+        for __gi in 0..rt::exec::gang_count(__n, GANG_W) {
+            let __base = __gi * GANG_W;
+            let __tail = rt::gang::Mask::<GANG_W>::first(__n.saturating_sub(__base));
+            #restore
+            #(#loads)*
+            #(#stmts)*
+            #(#stores)*
+        }
+    }))
+}
+
+/// The statements of the entry point (after `use rt`).
+pub(crate) fn entry_body(cx: &UnitCx, body: &Body, segs: &[Seg]) -> Result<TokenStream> {
+    let pre = prelude(cx, segs)?;
+    let mut parts = Vec::new();
+    for s in segs {
+        parts.push(segment(cx, body, s)?);
+    }
+    let mut post = Vec::new();
+    for (i, var) in cx.vars.iter().enumerate() {
+        let id = VarId(i as u32);
+        let local = names::local(id.0, &var.name);
+        if let Store::UniformGlobal(field) = cx.store[i] {
+            if segs.iter().any(|s| s.uses.writes.contains(&id)) {
+                let f = names::ident(field);
+                post.push(quote!(g.#f = #local;));
+            }
+        }
+        if let VarRole::Param { index } = var.role {
+            let Some(p) = cx.unit.params.get(index as usize) else { continue };
+            if !p.output || var.ty.is_array() {
+                continue;
+            }
+            let name = &var.name;
+            let shape = var_shape(cx, id, cx.unit.span)?;
+            let value = match (cx.store[i], shape) {
+                (Store::Uniform, Shape::F) => quote!(rt::value::Value::Float(#local)),
+                (Store::Uniform, Shape::T) => quote!(rt::value::Value::Triple(#local)),
+                (Store::Uniform, Shape::M) => quote!(rt::value::Value::Matrix(#local)),
+                (Store::Uniform, Shape::S) => quote!(rt::value::Value::String(#local.clone())),
+                (Store::Array, Shape::F) => {
+                    let a = names::array(id.0, name);
+                    quote!(rt::value::Value::VaryingFloat(#a.clone()))
+                }
+                (Store::Array, Shape::T) => {
+                    let a = names::array(id.0, name);
+                    quote!(rt::value::Value::VaryingTriple(#a.clone()))
+                }
+                _ => continue,
+            };
+            post.push(quote!(rt::exec::set_output(g, #name, #value);));
+        }
+    }
+    let lit = if cx.kind == rsl_frontend::syntax::ast::ShaderKind::Light {
+        quote!(let mut __lit = ::std::vec![false; __n];)
+    } else {
+        quote!()
+    };
+    Ok(quote!(
+        let __n = g.len();
+        let __seed = rt::exec::grid_seed(g);
+        #lit
+        #(#pre)*
+        #(#parts)*
+        #(#post)*
+    ))
+}

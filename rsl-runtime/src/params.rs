@@ -1,0 +1,157 @@
+//! Setting and reading shader parameters by name, for generated `Shader::set_param` and
+//! `get_param`: each setter checks the value's shape and leaves the parameter unchanged (and
+//! returns `false`) when it does not fit. A float is accepted where a triple or matrix is
+//! wanted (RSL's own promotion); a fixed-length array wants exactly its length.
+
+use glam::{Mat4, Vec3};
+
+use crate::grid::Triples;
+use crate::value::{ParamError, Value};
+use crate::varying::Varying;
+
+pub fn set_float(dst: &mut f32, v: &Value) -> bool {
+    match v {
+        Value::Float(f) => *dst = *f,
+        _ => return false,
+    }
+    true
+}
+
+pub fn set_triple(dst: &mut Vec3, v: &Value) -> bool {
+    match v.as_triple() {
+        Some(t) => *dst = t,
+        None => return false,
+    }
+    true
+}
+
+pub fn set_matrix(dst: &mut Mat4, v: &Value) -> bool {
+    match v {
+        Value::Matrix(m) => *dst = *m,
+        Value::Float(f) => *dst = Mat4::IDENTITY * *f,
+        _ => return false,
+    }
+    true
+}
+
+pub fn set_string(dst: &mut String, v: &Value) -> bool {
+    match v {
+        Value::String(s) => dst.clone_from(s),
+        _ => return false,
+    }
+    true
+}
+
+pub fn set_varying_float(dst: &mut Varying<f32>, v: &Value) -> bool {
+    match v {
+        Value::Float(f) => *dst = Varying::Uniform(*f),
+        Value::VaryingFloat(a) => *dst = Varying::PerPoint(a.clone()),
+        _ => return false,
+    }
+    true
+}
+
+pub fn set_varying_triple(dst: &mut Varying<Vec3>, v: &Value) -> bool {
+    match v {
+        Value::VaryingTriple(t) => {
+            *dst = Varying::PerPoint((0..t.len()).map(|k| t.get(k)).collect())
+        }
+        Value::VaryingFloat(a) => {
+            *dst = Varying::PerPoint(a.iter().map(|&f| Vec3::splat(f)).collect())
+        }
+        _ => match v.as_triple() {
+            Some(t) => *dst = Varying::Uniform(t),
+            None => return false,
+        },
+    }
+    true
+}
+
+fn fits(len: usize, fixed: Option<usize>) -> bool {
+    fixed.is_none_or(|n| n == len)
+}
+
+pub fn set_float_array(dst: &mut Vec<f32>, v: &Value, fixed: Option<usize>) -> bool {
+    match v {
+        Value::FloatArray(a) if fits(a.len(), fixed) => dst.clone_from(a),
+        _ => return false,
+    }
+    true
+}
+
+pub fn set_triple_array(dst: &mut Vec<Vec3>, v: &Value, fixed: Option<usize>) -> bool {
+    match v {
+        Value::TripleArray(a) if fits(a.len(), fixed) => dst.clone_from(a),
+        _ => return false,
+    }
+    true
+}
+
+pub fn set_matrix_array(dst: &mut Vec<Mat4>, v: &Value, fixed: Option<usize>) -> bool {
+    match v {
+        Value::MatrixArray(a) if fits(a.len(), fixed) => dst.clone_from(a),
+        _ => return false,
+    }
+    true
+}
+
+pub fn set_string_array(dst: &mut Vec<String>, v: &Value, fixed: Option<usize>) -> bool {
+    match v {
+        Value::StringArray(a) if fits(a.len(), fixed) => dst.clone_from(a),
+        _ => return false,
+    }
+    true
+}
+
+/// A varying float parameter as a value.
+pub fn varying_float(v: &Varying<f32>) -> Value {
+    match v {
+        Varying::Uniform(f) => Value::Float(*f),
+        Varying::PerPoint(a) => Value::VaryingFloat(a.clone()),
+    }
+}
+
+/// A varying triple parameter as a value.
+pub fn varying_triple(v: &Varying<Vec3>) -> Value {
+    match v {
+        Varying::Uniform(t) => Value::Triple(*t),
+        Varying::PerPoint(a) => Value::VaryingTriple(Triples::from_fn(a.len(), |k| a[k])),
+    }
+}
+
+/// The error for a value of the wrong shape.
+pub fn wrong_type(shader: &'static str, name: &str, expected: &str, found: &Value) -> ParamError {
+    ParamError::WrongType {
+        shader,
+        name: name.to_string(),
+        expected: expected.to_string(),
+        found: found.shape(),
+    }
+}
+
+/// The error for a name the shader does not have.
+pub fn unknown(shader: &'static str, name: &str) -> ParamError {
+    ParamError::Unknown { shader, name: name.to_string() }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn setters_check_shapes_and_keep_the_old_value() {
+        let mut f = 1.0;
+        assert!(!set_float(&mut f, &Value::String("x".into())));
+        assert_eq!(f, 1.0);
+        let mut t = Vec3::ZERO;
+        assert!(set_triple(&mut t, &Value::Float(2.0)));
+        assert_eq!(t, Vec3::splat(2.0));
+        let mut a = vec![1.0, 2.0];
+        assert!(!set_float_array(&mut a, &Value::FloatArray(vec![1.0]), Some(2)));
+        assert!(set_float_array(&mut a, &Value::FloatArray(vec![5.0]), None));
+        assert_eq!(a, vec![5.0]);
+        let mut v = Varying::Uniform(0.0);
+        assert!(set_varying_float(&mut v, &Value::VaryingFloat(vec![1.0, 2.0])));
+        assert_eq!(varying_float(&v), Value::VaryingFloat(vec![1.0, 2.0]));
+    }
+}
