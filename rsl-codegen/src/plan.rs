@@ -59,6 +59,12 @@ pub(crate) fn plan<'a>(body: &'a Body, cx: &UnitCx) -> Vec<Seg<'a>> {
             }
             segs.push(Seg { kind: SegKind::Grid, stmts: vec![s], uses: u });
         } else if stmt_uniform(body, s, cx) {
+            // Output keeps its order: uniform text after per-point text ends the fused loop.
+            if prints(body, s) {
+                if let Some(g) = gang.take() {
+                    segs.push(g);
+                }
+            }
             match &mut gang {
                 None => push_uniform(&mut segs, s, u),
                 Some(g) => {
@@ -82,6 +88,26 @@ pub(crate) fn plan<'a>(body: &'a Body, cx: &UnitCx) -> Vec<Seg<'a>> {
         segs.push(g);
     }
     segs
+}
+
+/// Whether a statement prints (printf), anywhere inside.
+fn prints(body: &Body, s: &Stmt) -> bool {
+    let call = |e: &rsl_frontend::ir::ExprId| {
+        let mut found = false;
+        let mut stack = vec![*e];
+        while let Some(x) = stack.pop() {
+            if let Some(ex) = body.exprs.get(x.0 as usize) {
+                if matches!(&ex.kind, rsl_frontend::ir::ExprKind::Builtin { builtin, .. } if builtin.name == "printf")
+                {
+                    found = true;
+                }
+            }
+            stack.extend(crate::uses::children(body, x));
+        }
+        found
+    };
+    crate::uses::stmt_exprs(s).iter().any(call)
+        || crate::uses::stmt_blocks(s).into_iter().flat_map(|b| &b.stmts).any(|s| prints(body, s))
 }
 
 fn add<'a>(g: &mut Seg<'a>, s: &'a Stmt, u: Uses) {

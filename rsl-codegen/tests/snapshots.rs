@@ -7,8 +7,26 @@ mod builder;
 
 #[path = "."]
 mod cases {
+    #[path = "in/deriv_in_if.rs"]
+    pub mod deriv_in_if;
+    #[path = "in/early_return.rs"]
+    pub mod early_return;
+    #[path = "in/lit_if.rs"]
+    pub mod lit_if;
+    #[path = "in/nested_loops.rs"]
+    pub mod nested_loops;
+    #[path = "in/pointlight.rs"]
+    pub mod pointlight;
+    #[path = "in/printf_varying.rs"]
+    pub mod printf_varying;
     #[path = "in/straight.rs"]
     pub mod straight;
+    #[path = "in/uniform_loop.rs"]
+    pub mod uniform_loop;
+    #[path = "in/varying_if.rs"]
+    pub mod varying_if;
+    #[path = "in/varying_while.rs"]
+    pub mod varying_while;
 }
 
 use rsl_codegen::{EmitOptions, emit_unit};
@@ -38,4 +56,49 @@ fn check(name: &str, unit: rsl_frontend::ir::Unit) {
 #[test]
 fn straight() {
     check("straight", cases::straight::unit());
+}
+
+#[test]
+fn uniform_loop() {
+    check("uniform_loop", cases::uniform_loop::unit());
+}
+
+#[test]
+fn varying_if() {
+    check("varying_if", cases::varying_if::unit());
+}
+
+#[test]
+fn nested_loops() {
+    check("nested_loops", cases::nested_loops::unit());
+}
+
+#[test]
+fn varying_while() {
+    check("varying_while", cases::varying_while::unit());
+}
+
+#[test]
+fn deriv_in_if() {
+    check("deriv_in_if", cases::deriv_in_if::unit());
+}
+
+#[test]
+fn early_return() {
+    check("early_return", cases::early_return::unit());
+}
+
+#[test]
+fn printf_varying() {
+    check("printf_varying", cases::printf_varying::unit());
+}
+
+#[test]
+fn pointlight() {
+    check("pointlight", cases::pointlight::unit());
+}
+
+#[test]
+fn lit_if() {
+    check("lit_if", cases::lit_if::unit());
 }

@@ -52,6 +52,30 @@ impl B {
         self.var(name, ty, class, VarRole::Global { written })
     }
 
+    /// The predefined global `name` of this shader type (created on first use; the ones the
+    /// shader type produces count as written).
+    pub fn g(&mut self, name: &str) -> VarId {
+        if let Some(i) = self
+            .unit
+            .vars
+            .iter()
+            .position(|v| v.name == name && matches!(v.role, VarRole::Global { .. }))
+        {
+            return VarId(i as u32);
+        }
+        let UnitKind::Shader(kind) = self.unit.kind else { panic!("not a shader") };
+        let gl = rsl_frontend::builtins::global(kind, name)
+            .unwrap_or_else(|| panic!("no global {name}"));
+        let written = gl.result || matches!(name, "Cl" | "Ol");
+        self.global(name, gl.ty, gl.class, written)
+    }
+
+    /// A read of global `name`.
+    pub fn gv(&mut self, name: &str) -> ExprId {
+        let v = self.g(name);
+        self.v(v)
+    }
+
     pub fn local(&mut self, name: &str, ty: Type, class: Class) -> VarId {
         self.var(name, ty, class, VarRole::Local)
     }
@@ -165,6 +189,28 @@ impl B {
             ty,
             class,
         )
+    }
+
+    pub fn eq(&mut self, a: ExprId, b: ExprId) -> ExprId {
+        self.bin(BinaryOp::Eq, a, b)
+    }
+
+    /// `color(x)` of a float.
+    pub fn col(&mut self, x: ExprId) -> ExprId {
+        self.conv(x, Type::COLOR)
+    }
+
+    /// `v = v + x`
+    pub fn inc(&mut self, v: VarId, x: ExprId) -> Stmt {
+        let cur = self.v(v);
+        let sum = self.add(cur, x);
+        self.assign(v, sum)
+    }
+
+    /// `v = x` for a constant float.
+    pub fn setf(&mut self, v: VarId, x: f32) -> Stmt {
+        let c = self.f(x);
+        self.assign(v, c)
     }
 
     pub fn val(&self, e: ExprId) -> Arg {
