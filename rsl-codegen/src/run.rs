@@ -4,7 +4,7 @@
 
 use proc_macro2::TokenStream;
 use quote::quote;
-use rsl_frontend::ir::{Body, VarId, VarRole};
+use rsl_frontend::ir::{Body, Place, Stmt, VarId, VarRole};
 use rsl_frontend::sema::types::BaseType;
 use rsl_frontend::source::Span;
 
@@ -15,6 +15,7 @@ use crate::plan::{Seg, SegKind};
 use crate::shape::Shape;
 use crate::store::{Store, converted_space};
 use crate::unit::UnitCx;
+use crate::uses::{Uses, stmt_uses};
 
 /// The uniform zero of a shape.
 pub(crate) fn zero(shape: Shape) -> TokenStream {
@@ -157,6 +158,20 @@ fn backing(cx: &UnitCx, id: VarId) -> Result<Option<TokenStream>> {
     })
 }
 
+/// Whether the segment's first use of `id` is a plain assignment at its top level that does
+/// not read it (then its old value is never needed and it is not loaded).
+fn written_first(cx: &UnitCx, body: &Body, seg: &Seg, id: VarId) -> bool {
+    for s in &seg.stmts {
+        let mut u = Uses::default();
+        stmt_uses(body, s, &mut u, cx);
+        if !u.touches(id) {
+            continue;
+        }
+        return matches!(s, Stmt::Assign { place: Place::Var(v), .. } if *v == id) && !u.reads.contains(&id);
+    }
+    false
+}
+
 fn segment(cx: &UnitCx, body: &Body, seg: &Seg) -> Result<TokenStream> {
     let span = cx.unit.span;
     let mode = match seg.kind {
@@ -199,6 +214,7 @@ fn segment(cx: &UnitCx, body: &Body, seg: &Seg) -> Result<TokenStream> {
                 let f = param_field(cx, id)?;
                 quote!(self.#f.wide(__n))
             }
+            (_, Some(_), _) if written_first(cx, body, seg, id) => em.vzero(shape, span)?,
             (_, Some(src), Mode::Gang) => quote!(<#ty>::load(&#src, __base)),
             (_, Some(src), _) => quote!(<#ty>::load(&#src, __n)),
             (_, None, _) => em.vzero(shape, span)?,

@@ -5,6 +5,7 @@
 
 use rsl_frontend::ir::{Param, VarRole};
 use rsl_frontend::sema::types::Class;
+use rsl_frontend::syntax::ast::ShaderKind;
 
 use crate::error::{EmitError, Result};
 use crate::plan::{Seg, SegKind};
@@ -50,6 +51,13 @@ pub(crate) fn decide(cx: &mut UnitCx, segs: &[Seg]) -> Result<()> {
         let written = segs.iter().any(|s| s.uses.writes.contains(&id));
         let store = match var.role {
             VarRole::Global { .. } if var.name == "PI" => Store::Pi,
+            // On the surface side L, Cl and Ol are the current light's, bound per light inside
+            // illuminance: plain varying values, not the grid's light-shader fields.
+            VarRole::Global { .. }
+                if cx.kind != ShaderKind::Light && matches!(var.name.as_str(), "L" | "Cl" | "Ol") =>
+            {
+                if in_segs >= 2 { Store::Array } else { Store::Local }
+            }
             VarRole::Global { .. } => match global_field(&var.name) {
                 Some((field, _, true)) => Store::Global(field),
                 Some((field, _, false)) => Store::UniformGlobal(field),

@@ -133,9 +133,9 @@ impl ::rsl_runtime::shader::SurfaceShader for DerivInIf {
                 let __tail = ::rsl_runtime::gang::Mask::<
                     GANG_W,
                 >::first(__n.saturating_sub(__base));
-                let mut v1_d: ::rsl_runtime::gang::Lanes<GANG_W> = <::rsl_runtime::gang::Lanes<
+                let mut v1_d: ::rsl_runtime::gang::Lanes<GANG_W> = ::rsl_runtime::gang::Lanes::<
                     GANG_W,
-                >>::load(&a1_d, __base);
+                >::splat(0.0f32);
                 v1_d = ::rsl_runtime::gang::Lanes::<GANG_W>::splat(-1f32);
                 v1_d.store(&mut a1_d, __base, __tail);
             }
@@ -174,9 +174,9 @@ impl ::rsl_runtime::shader::SurfaceShader for DerivInIf {
                 let __tail = ::rsl_runtime::gang::Mask::<
                     GANG_W,
                 >::first(__n.saturating_sub(__base));
-                let mut v0_Ci: ::rsl_runtime::gang::Lanes3<GANG_W> = <::rsl_runtime::gang::Lanes3<
+                let mut v0_Ci: ::rsl_runtime::gang::Lanes3<GANG_W> = ::rsl_runtime::gang::Lanes3::<
                     GANG_W,
-                >>::load(&g.ci, __base);
+                >::splat(::rsl_runtime::glam::Vec3::ZERO);
                 let mut v1_d: ::rsl_runtime::gang::Lanes<GANG_W> = <::rsl_runtime::gang::Lanes<
                     GANG_W,
                 >>::load(&a1_d, __base);

@@ -135,24 +135,24 @@ impl ::rsl_runtime::shader::SurfaceShader for LitIf {
                 let __tail = ::rsl_runtime::gang::Mask::<
                     GANG_W,
                 >::first(__n.saturating_sub(__base));
-                let mut v0_Ci: ::rsl_runtime::gang::Lanes3<GANG_W> = <::rsl_runtime::gang::Lanes3<
+                let mut v0_Ci: ::rsl_runtime::gang::Lanes3<GANG_W> = ::rsl_runtime::gang::Lanes3::<
                     GANG_W,
-                >>::load(&g.ci, __base);
+                >::splat(::rsl_runtime::glam::Vec3::ZERO);
                 let mut v1_acc: ::rsl_runtime::gang::Lanes3<GANG_W> = ::rsl_runtime::gang::Lanes3::<
                     GANG_W,
                 >::splat(::rsl_runtime::glam::Vec3::ZERO);
                 let mut v2_s: ::rsl_runtime::gang::Lanes<GANG_W> = <::rsl_runtime::gang::Lanes<
                     GANG_W,
                 >>::load(&g.s, __base);
-                let mut v3_L: ::rsl_runtime::gang::Lanes3<GANG_W> = <::rsl_runtime::gang::Lanes3<
+                let mut v3_L: ::rsl_runtime::gang::Lanes3<GANG_W> = ::rsl_runtime::gang::Lanes3::<
                     GANG_W,
-                >>::load(&g.l, __base);
-                let mut v4_Cl: ::rsl_runtime::gang::Lanes3<GANG_W> = <::rsl_runtime::gang::Lanes3<
+                >::splat(::rsl_runtime::glam::Vec3::ZERO);
+                let mut v4_Cl: ::rsl_runtime::gang::Lanes3<GANG_W> = ::rsl_runtime::gang::Lanes3::<
                     GANG_W,
-                >>::load(&g.cl, __base);
-                let mut v5_Ol: ::rsl_runtime::gang::Lanes3<GANG_W> = <::rsl_runtime::gang::Lanes3<
+                >::splat(::rsl_runtime::glam::Vec3::ZERO);
+                let mut v5_Ol: ::rsl_runtime::gang::Lanes3<GANG_W> = ::rsl_runtime::gang::Lanes3::<
                     GANG_W,
-                >>::load(&g.ol, __base);
+                >::splat(::rsl_runtime::glam::Vec3::ZERO);
                 let mut v6_P: ::rsl_runtime::gang::Lanes3<GANG_W> = <::rsl_runtime::gang::Lanes3<
                     GANG_W,
                 >>::load(&g.p, __base);
@@ -219,9 +219,6 @@ impl ::rsl_runtime::shader::SurfaceShader for LitIf {
                 }
                 v0_Ci = v1_acc;
                 v0_Ci.store(&mut g.ci, __base, __tail);
-                v3_L.store(&mut g.l, __base, __tail);
-                v4_Cl.store(&mut g.cl, __base, __tail);
-                v5_Ol.store(&mut g.ol, __base, __tail);
             }
         }
     }

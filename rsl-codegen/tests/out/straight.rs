@@ -202,12 +202,12 @@ impl ::rsl_runtime::shader::SurfaceShader for Straight {
                 let mut v3_t: ::rsl_runtime::gang::Lanes<GANG_W> = <::rsl_runtime::gang::Lanes<
                     GANG_W,
                 >>::load(&g.t, __base);
-                let mut v4_Ci: ::rsl_runtime::gang::Lanes3<GANG_W> = <::rsl_runtime::gang::Lanes3<
+                let mut v4_Ci: ::rsl_runtime::gang::Lanes3<GANG_W> = ::rsl_runtime::gang::Lanes3::<
                     GANG_W,
-                >>::load(&g.ci, __base);
-                let mut v5_Oi: ::rsl_runtime::gang::Lanes3<GANG_W> = <::rsl_runtime::gang::Lanes3<
+                >::splat(::rsl_runtime::glam::Vec3::ZERO);
+                let mut v5_Oi: ::rsl_runtime::gang::Lanes3<GANG_W> = ::rsl_runtime::gang::Lanes3::<
                     GANG_W,
-                >>::load(&g.oi, __base);
+                >::splat(::rsl_runtime::glam::Vec3::ZERO);
                 let mut v6_Os: ::rsl_runtime::gang::Lanes3<GANG_W> = <::rsl_runtime::gang::Lanes3<
                     GANG_W,
                 >>::load(&g.os, __base);

@@ -132,9 +132,9 @@ impl ::rsl_runtime::shader::SurfaceShader for VaryingWhile {
                 let __tail = ::rsl_runtime::gang::Mask::<
                     GANG_W,
                 >::first(__n.saturating_sub(__base));
-                let mut v0_Ci: ::rsl_runtime::gang::Lanes3<GANG_W> = <::rsl_runtime::gang::Lanes3<
+                let mut v0_Ci: ::rsl_runtime::gang::Lanes3<GANG_W> = ::rsl_runtime::gang::Lanes3::<
                     GANG_W,
-                >>::load(&g.ci, __base);
+                >::splat(::rsl_runtime::glam::Vec3::ZERO);
                 let mut v1_x: ::rsl_runtime::gang::Lanes<GANG_W> = ::rsl_runtime::gang::Lanes::<
                     GANG_W,
                 >::splat(0.0f32);
