@@ -58,7 +58,10 @@ fn a_missing_file_is_an_error_and_bad_usage_exits_2() {
 
 #[test]
 fn defines_and_include_folders_reach_the_preprocessor() {
-    let path = scratch("defs.sl", "#ifndef AMOUNT\n#error AMOUNT is not set\n#endif\nsurface s() { Ci = AMOUNT; }\n");
+    let path = scratch(
+        "defs.sl",
+        "#ifndef AMOUNT\n#error AMOUNT is not set\n#endif\nsurface s() { Ci = AMOUNT; }\n",
+    );
     let p = path.to_str().unwrap();
     let o = rslc(&["check", p]);
     assert_eq!(o.status.code(), Some(1));

@@ -2,7 +2,8 @@
 
 use std::fmt;
 
-use rsl_frontend::source::Span;
+use rsl_frontend::diag::Diagnostic;
+use rsl_frontend::source::{SourceMap, Span};
 
 /// IR the back end cannot translate (yet), or a bug.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -37,3 +38,18 @@ impl fmt::Display for EmitError {
 impl std::error::Error for EmitError {}
 
 pub(crate) type Result<T> = std::result::Result<T, EmitError>;
+
+impl EmitError {
+    /// The error as a diagnostic at its place in the source ("not supported yet: ..."); an
+    /// internal error points at the start of the file.
+    pub fn to_diagnostic(&self, map: &SourceMap) -> Diagnostic {
+        match self {
+            EmitError::Unsupported { span, .. } => {
+                Diagnostic::error(self.to_string(), map.resolve(*span))
+            }
+            EmitError::Internal(_) => {
+                Diagnostic::error(self.to_string(), map.resolve(Span::new(0, 0)))
+            }
+        }
+    }
+}

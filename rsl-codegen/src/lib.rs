@@ -47,6 +47,7 @@ mod error;
 mod expr;
 mod items;
 mod lights;
+mod locate;
 mod names;
 mod output;
 mod plan;
@@ -66,6 +67,7 @@ use rsl_frontend::ir::{Module, Unit, UnitKind};
 use rsl_frontend::source::Span;
 
 pub use error::EmitError;
+pub use locate::locator;
 
 /// Resolves a span of the IR to the "FILE:LINE:COL" text used in run-time warnings.
 pub type Locator = Arc<dyn Fn(Span) -> String + Send + Sync>;

@@ -167,7 +167,8 @@ fn written_first(cx: &UnitCx, body: &Body, seg: &Seg, id: VarId) -> bool {
         if !u.touches(id) {
             continue;
         }
-        return matches!(s, Stmt::Assign { place: Place::Var(v), .. } if *v == id) && !u.reads.contains(&id);
+        return matches!(s, Stmt::Assign { place: Place::Var(v), .. } if *v == id)
+            && !u.reads.contains(&id);
     }
     false
 }

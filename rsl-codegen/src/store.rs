@@ -54,9 +54,14 @@ pub(crate) fn decide(cx: &mut UnitCx, segs: &[Seg]) -> Result<()> {
             // On the surface side L, Cl and Ol are the current light's, bound per light inside
             // illuminance: plain varying values, not the grid's light-shader fields.
             VarRole::Global { .. }
-                if cx.kind != ShaderKind::Light && matches!(var.name.as_str(), "L" | "Cl" | "Ol") =>
+                if cx.kind != ShaderKind::Light
+                    && matches!(var.name.as_str(), "L" | "Cl" | "Ol") =>
             {
-                if in_segs >= 2 { Store::Array } else { Store::Local }
+                if in_segs >= 2 {
+                    Store::Array
+                } else {
+                    Store::Local
+                }
             }
             VarRole::Global { .. } => match global_field(&var.name) {
                 Some((field, _, true)) => Store::Global(field),

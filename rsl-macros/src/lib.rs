@@ -86,7 +86,9 @@ fn interpolate(text: &str) -> Result<String, String> {
                 None => return Err(format!("`${{` without `}}` in `{text}`")),
             }
         } else {
-            let end = after.find(|c: char| !(c.is_ascii_alphanumeric() || c == '_')).unwrap_or(after.len());
+            let end = after
+                .find(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
+                .unwrap_or(after.len());
             (&after[..end], &after[end..])
         };
         if name.is_empty() {
@@ -94,7 +96,9 @@ fn interpolate(text: &str) -> Result<String, String> {
         }
         match std::env::var(name) {
             Ok(v) => out.push_str(&v),
-            Err(_) => return Err(format!("environment variable `{name}` (used in `{text}`) is not set")),
+            Err(_) => {
+                return Err(format!("environment variable `{name}` (used in `{text}`) is not set"));
+            }
         }
         rest = tail;
     }
@@ -165,7 +169,10 @@ fn try_expand(args: &Args) -> Result<TokenStream2, syn::Error> {
                 let ts: TokenStream2 = s.rust.parse().map_err(|e| {
                     syn::Error::new(
                         args.path.span(),
-                        format!("internal error: generated code for `{}` does not parse: {e}", s.name),
+                        format!(
+                            "internal error: generated code for `{}` does not parse: {e}",
+                            s.name
+                        ),
                     )
                 })?;
                 items.extend(ts);
