@@ -139,6 +139,23 @@ impl Em<'_, '_> {
         span: Span,
     ) -> Result<Val> {
         let name = b.name;
+        // The call must fit the signature it names; everything below may then index the
+        // signature's fixed arguments.
+        let table = rsl_frontend::builtins::builtins().lookup(name);
+        let sig = &table
+            .get(b.signature as usize)
+            .ok_or_else(|| EmitError::internal(format!("{name}: no signature {}", b.signature)))?
+            .sig;
+        if args.len() < sig.min_args() || sig.max_args().is_some_and(|m| args.len() > m) {
+            return Err(EmitError::internal(format!(
+                "{name} called with {} arguments, its signature takes {}",
+                args.len(),
+                sig.min_args()
+            )));
+        }
+        if table[b.signature as usize].unsupported_message().is_some() {
+            return Err(EmitError::unsupported(format!("{name}()"), span));
+        }
         let rshape = Shape::of(ty).unwrap_or(Shape::Void);
         let site = self.cx.site_lit(span);
         let n = args.len();
