@@ -12,6 +12,9 @@ use rsl_runtime::services::Services;
 use rsl_runtime::shader::{Shader, SurfaceShader};
 use rsl_runtime::value::Value;
 
+mod params {
+    include!("out/params.rs");
+}
 mod straight {
     include!("out/straight.rs");
 }
@@ -231,4 +234,45 @@ fn illuminance_with_two_lights_inside_a_varying_if() {
         };
         close3(g.ci.get(k), Vec3::splat(want));
     }
+}
+
+/// A host whose "shader" space moves points by (10, 0, 0).
+struct Shifted;
+
+impl Services for Shifted {
+    fn space_to_current(&self, name: &str) -> Option<Mat4> {
+        (name == "current").then_some(Mat4::IDENTITY)
+    }
+}
+
+#[test]
+fn parameters_info_defaults_varying_bindings_spaces_and_outputs() {
+    use rsl_runtime::info::{DefaultValue, ParamClass};
+    let info = &params::INFO;
+    assert_eq!(info.params.len(), 5);
+    assert_eq!(info.params[0].class, ParamClass::Varying);
+    assert!(info.params[1].output);
+    assert_eq!(info.params[2].space, Some("shader"));
+    assert_eq!(info.params[3].default, DefaultValue::Str("a\"b"));
+    let mut sh = params::Params::default();
+    assert_eq!(sh.label, "a\"b");
+    assert_eq!(sh.center, Vec3::new(1.0, 2.0, 3.0));
+    // A per-point binding of the varying parameter.
+    sh.set_param("amp", &Value::VaryingFloat(vec![1.0, 2.0, 3.0, 4.0])).unwrap();
+    assert!(sh.set_param("amp", &Value::Triple(Vec3::ONE)).is_err());
+    let host = Shifted;
+    let warnings = WarnOnce::default();
+    let mut ctx = ShadeCtx::new(&host, &[]).with_warnings(&warnings);
+    ctx.shader_space = Mat4::from_translation(Vec3::new(10.0, 0.0, 0.0));
+    let mut g = Grid::test_grid(2, 2);
+    SurfaceShader::surface(&sh, &mut g, &mut ctx);
+    // result = amp * s, s = 0, 1, 0, 1.
+    let want = [0.0, 2.0, 0.0, 4.0];
+    for (k, w) in want.into_iter().enumerate() {
+        close3(g.ci.get(k), Vec3::splat(w));
+    }
+    let out = |name: &str| g.outputs.iter().find(|(n, _)| n == name).map(|(_, v)| v.clone());
+    assert_eq!(out("result"), Some(Value::VaryingFloat(want.to_vec())));
+    // center = (1, 2, 3) in shader space = (11, 2, 3) in current space: 11 + 2.
+    assert_eq!(out("total"), Some(Value::Float(13.0)));
 }

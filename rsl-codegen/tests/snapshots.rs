@@ -15,6 +15,8 @@ mod cases {
     pub mod lit_if;
     #[path = "in/nested_loops.rs"]
     pub mod nested_loops;
+    #[path = "in/params.rs"]
+    pub mod params;
     #[path = "in/pointlight.rs"]
     pub mod pointlight;
     #[path = "in/printf_varying.rs"]
@@ -101,4 +103,9 @@ fn pointlight() {
 #[test]
 fn lit_if() {
     check("lit_if", cases::lit_if::unit());
+}
+
+#[test]
+fn params() {
+    check("params", cases::params::unit());
 }
