@@ -159,6 +159,41 @@ impl Em<'_, '_> {
         let rshape = Shape::of(ty).unwrap_or(Shape::Void);
         let site = self.cx.site_lit(span);
         let n = args.len();
+        if matches!(name, "arraylength" | "capacity") {
+            let Some(Arg::Value(e)) = args.first() else {
+                return Err(EmitError::internal("arraylength() without an array"));
+            };
+            let v = match self.body.exprs.get(e.0 as usize).map(|x| &x.kind) {
+                Some(ExprKind::Var(v)) => *v,
+                _ => return Err(EmitError::unsupported("arraylength() of a value", span)),
+            };
+            let var = self.cx.var(v)?;
+            let local = crate::names::local(v.0, &var.name);
+            return Ok(match var.ty {
+                Type::Array(_, rsl_frontend::sema::types::ArrayLen::Fixed(k)) => {
+                    let k = crate::consts::f32_lit(k as f32);
+                    Val::uniform(k, Shape::F)
+                }
+                _ if !self.cx.is_varying_var(v) => {
+                    Val::uniform(quote!((#local.len() as f32)), Shape::F)
+                }
+                _ => {
+                    return Err(EmitError::unsupported(
+                        "varying arrays without a fixed length",
+                        span,
+                    ));
+                }
+            });
+        }
+        if name == "spline" {
+            if let Some(Arg::Value(last)) = args.last() {
+                let is_array =
+                    matches!(self.body.exprs.get(last.0 as usize), Some(x) if x.ty.is_array());
+                if is_array {
+                    return self.spline_array(&args[..args.len() - 1], *last, rshape, span);
+                }
+            }
+        }
         if let Some(f) = float_fn(name, n) {
             let vals = self.arg_vals(args, span)?;
             return self.call(Shape::F, &vals, span, f);
@@ -588,6 +623,34 @@ impl Em<'_, '_> {
         self.map(rshape, rest, span, |a| {
             let (x, knots) = (&a[0], &a[1..]);
             quote!(rt::exec::checked(ctx, #site, #active, rt::ops::spline::spline_checked(#bi, #x, &[#(#knots),*])))
+        })
+    }
+
+    /// `spline([basis,] value, knots[])` over a uniform array.
+    fn spline_array(
+        &mut self,
+        head: &[Arg],
+        knots: ExprId,
+        rshape: Shape,
+        span: Span,
+    ) -> Result<Val> {
+        let site = self.cx.site_lit(span);
+        let vals = self.arg_vals(head, span)?;
+        let (basis, value) = match vals.as_slice() {
+            [b, v] => {
+                let s = self.str_arg(b, span)?;
+                (quote!(rt::exec::spline_basis(ctx, #site, #s)), v.clone())
+            }
+            [v] => (quote!(rt::ops::spline::Basis::CatmullRom), v.clone()),
+            _ => return Err(EmitError::internal("spline() arguments")),
+        };
+        let (slice, _) = self.array_slice(knots, span)?;
+        let (bi, ki) = (self.fresh("bs"), self.fresh("kn"));
+        self.push(quote!(let #bi = #basis; let #ki = #slice;));
+        let active = if value.vary { self.active_lane() } else { quote!(true) };
+        self.map(rshape, &[value], span, |a| {
+            let x = &a[0];
+            quote!(rt::exec::checked(ctx, #site, #active, rt::ops::spline::spline_checked(#bi, #x, #ki)))
         })
     }
 

@@ -33,7 +33,7 @@ impl Em<'_, '_> {
             }
             ExprKind::Const(c) => consts::scalar(c, span)?,
             ExprKind::Var(v) => self.read_var(*v, span)?,
-            ExprKind::Element(..) => return Err(EmitError::unsupported("array elements", span)),
+            ExprKind::Element(v, i) => self.element_read(*v, *i, span)?,
             ExprKind::Construct(parts) => self.construct(parts, ty, span)?,
             ExprKind::Convert(x) => {
                 let from = self.body.exprs.get(x.0 as usize).map(|e| e.ty);

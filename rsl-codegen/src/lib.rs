@@ -39,6 +39,7 @@
 //!
 //! [`LOOP_CAP`]: https://docs.rs/rsl-runtime (rsl_runtime::exec::LOOP_CAP, 1e6 iterations)
 
+mod arrays;
 mod builtins;
 mod consts;
 mod control;

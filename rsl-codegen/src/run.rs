@@ -91,6 +91,25 @@ fn prelude(cx: &UnitCx, segs: &[Seg]) -> Result<Vec<TokenStream>> {
             _ => None,
         };
         match cx.store[i] {
+            Store::Uniform if var.ty.is_array() => {
+                let (shape, len) = crate::arrays::array_of(var.ty).ok_or_else(|| {
+                    EmitError::unsupported(format!("arrays of type {}", var.ty), span)
+                })?;
+                let t = uty(shape);
+                let init = match (var.role, len) {
+                    (VarRole::Param { .. }, _) => {
+                        let f = param_field(cx, id)?;
+                        quote!(self.#f.clone())
+                    }
+                    (_, rsl_frontend::sema::types::ArrayLen::Fixed(n)) => {
+                        let (z, n) =
+                            (zero(shape), proc_macro2::Literal::usize_unsuffixed(n as usize));
+                        quote!(::std::vec![#z; #n])
+                    }
+                    _ => quote!(::std::vec::Vec::new()),
+                };
+                out.push(quote!(let mut #local: ::std::vec::Vec<#t> = #init;));
+            }
             Store::Uniform => {
                 let shape = var_shape(cx, id, span)?;
                 let t = uty(shape);
@@ -202,6 +221,17 @@ fn segment(cx: &UnitCx, body: &Body, seg: &Seg) -> Result<TokenStream> {
             }
             Store::Global(_) | Store::Array | Store::Local | Store::ParamRead => {}
             _ => continue,
+        }
+        if let Some((shape, len)) = crate::arrays::array_of(var.ty) {
+            let n = crate::arrays::fixed_len(len, span)?;
+            let ty = em.vty(shape, span)?;
+            let z = em.vzero(shape, span)?;
+            let nl = proc_macro2::Literal::usize_unsuffixed(n);
+            loads.push(match mode {
+                Mode::Grid => quote!(let mut #local: ::std::vec::Vec<#ty> = ::std::vec![#z; #nl];),
+                _ => quote!(let mut #local: [#ty; #nl] = [#z; #nl];),
+            });
+            continue;
         }
         let shape = var_shape(cx, id, span)?;
         let ty = em.vty(shape, span)?;

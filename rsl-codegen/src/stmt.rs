@@ -26,6 +26,11 @@ impl Em<'_, '_> {
     pub(crate) fn stmt(&mut self, s: &Stmt) -> Result<()> {
         let unit_span = self.cx.unit.span;
         match s {
+            Stmt::Assign { place: Place::Var(id), value, span }
+                if self.cx.var(*id)?.ty.is_array() =>
+            {
+                self.array_assign(*id, *value, *span)
+            }
             Stmt::Assign { place, value, span } => {
                 let v = self.expr(*value)?;
                 self.assign(place, v, *span)
@@ -80,7 +85,7 @@ impl Em<'_, '_> {
     pub(crate) fn assign(&mut self, place: &Place, v: Val, span: Span) -> Result<()> {
         match place {
             Place::Var(id) => self.assign_var(*id, v, span),
-            Place::Element(..) => Err(EmitError::unsupported("array elements", span)),
+            Place::Element(id, i) => self.element_write(*id, *i, v, span),
         }
     }
 

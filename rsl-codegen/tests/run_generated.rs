@@ -15,6 +15,9 @@ use rsl_runtime::value::Value;
 mod params {
     include!("out/params.rs");
 }
+mod arrays {
+    include!("out/arrays.rs");
+}
 mod straight {
     include!("out/straight.rs");
 }
@@ -275,4 +278,39 @@ fn parameters_info_defaults_varying_bindings_spaces_and_outputs() {
     assert_eq!(out("result"), Some(Value::VaryingFloat(want.to_vec())));
     // center = (1, 2, 3) in shader space = (11, 2, 3) in current space: 11 + 2.
     assert_eq!(out("total"), Some(Value::Float(13.0)));
+}
+
+/// A host that records warnings.
+#[derive(Default)]
+struct Warnings {
+    lines: Mutex<Vec<String>>,
+}
+
+impl Services for Warnings {
+    fn warn(&self, message: &str) {
+        self.lines.lock().unwrap().push(message.to_string());
+    }
+}
+
+#[test]
+fn arrays_index_floor_check_and_mask() {
+    let host = Warnings::default();
+    let warnings = WarnOnce::default();
+    let mut ctx = ShadeCtx::new(&host, &[]).with_warnings(&warnings);
+    // s = 0, 1/3, 2/3, 1 in each of 3 rows.
+    let mut g = Grid::test_grid(4, 3);
+    SurfaceShader::surface(&arrays::Arrays::default(), &mut g, &mut ctx);
+    let weights = [0.25, 0.5, 1.0];
+    for k in 0..g.len() {
+        let (s, t) = (g.s[k], g.t[k]);
+        let i = (s * 3.0).floor() as usize;
+        let w = weights.get(i).copied().unwrap_or(0.0);
+        let last = if s > 0.5 { 10.0 } else { t };
+        close3(g.ci.get(k), Vec3::new(w, s + t, last));
+        close3(g.oi.get(k), Vec3::splat(3.0));
+    }
+    // Index 3 happened on three points, reported once.
+    let lines = host.lines.lock().unwrap();
+    assert_eq!(lines.len(), 1, "{lines:?}");
+    assert!(lines[0].contains("array index 3"), "{lines:?}");
 }

@@ -7,6 +7,8 @@ mod builder;
 
 #[path = "."]
 mod cases {
+    #[path = "in/arrays.rs"]
+    pub mod arrays;
     #[path = "in/deriv_in_if.rs"]
     pub mod deriv_in_if;
     #[path = "in/early_return.rs"]
@@ -108,4 +110,9 @@ fn lit_if() {
 #[test]
 fn params() {
     check("params", cases::params::unit());
+}
+
+#[test]
+fn arrays() {
+    check("arrays", cases::arrays::unit());
 }

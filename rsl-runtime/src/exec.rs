@@ -103,6 +103,17 @@ pub fn set<T>(ctx: &ShadeCtx, site: &str, active: bool, a: &mut [T], i: f32, v: 
     }
 }
 
+/// The position of index `i` in an array of `len` elements, or `None` (with a warning once per
+/// site when `active`) when it is out of range.
+#[inline]
+pub fn lane_index(ctx: &ShadeCtx, site: &str, active: bool, i: f32, len: usize) -> Option<usize> {
+    let k = index(i, len);
+    if k.is_none() && active {
+        bad_index(ctx, site, i, len);
+    }
+    k
+}
+
 /// Records an output parameter's value for this grid (replacing an earlier one).
 pub fn set_output(g: &mut Grid, name: &str, value: Value) {
     match g.outputs.iter_mut().find(|(k, _)| k == name) {
