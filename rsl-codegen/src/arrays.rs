@@ -113,7 +113,11 @@ impl Em<'_, '_> {
                 return Err(EmitError::internal("a uniform array written at a varying index"));
             }
             let (it, vt) = (&i.ts, &value.ts);
-            self.push(quote!(rt::exec::set(ctx, #site, true, &mut #local, #it, #vt);));
+            // The value and index may read the array: evaluate them first.
+            self.push(quote!({
+                let (__i, __x) = (#it, #vt);
+                rt::exec::set(ctx, #site, true, &mut #local, __i, __x);
+            }));
             return Ok(());
         }
         let n = self.array_len(&local, len, true);

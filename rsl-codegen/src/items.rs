@@ -371,7 +371,9 @@ fn defaults(unit: &Unit, ps: &[PInfo]) -> Result<TokenStream> {
                 }
                 _ => quote!(::std::vec::Vec::new()),
             };
-            inits.push(quote!(#field: #v,));
+            let t = uty(shape);
+            decls.push(quote!(let mut #local: ::std::vec::Vec<#t> = #v;));
+            inits.push(quote!(#field: #local,));
             continue;
         }
         let init = match &p.param.default {
@@ -389,7 +391,20 @@ fn defaults(unit: &Unit, ps: &[PInfo]) -> Result<TokenStream> {
     // Temporaries of the defaults body.
     let mut temps = Vec::new();
     for (i, v) in dunit.vars.iter().enumerate() {
-        if ps.iter().any(|p| p.param.var.0 as usize == i) || v.ty.is_array() {
+        if ps.iter().any(|p| p.param.var.0 as usize == i) {
+            continue;
+        }
+        if let Some((shape, len)) = crate::arrays::array_of(v.ty) {
+            let local = names::local(i as u32, &v.name);
+            let (t, z) = (uty(shape), zero(shape));
+            let init = match len {
+                ArrayLen::Fixed(n) => {
+                    let n = Literal::usize_unsuffixed(n as usize);
+                    quote!(::std::vec![#z; #n])
+                }
+                _ => quote!(::std::vec::Vec::new()),
+            };
+            temps.push(quote!(let mut #local: ::std::vec::Vec<#t> = #init;));
             continue;
         }
         if let Some(shape) = Shape::of(v.ty) {

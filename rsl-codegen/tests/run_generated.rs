@@ -307,7 +307,8 @@ fn arrays_index_floor_check_and_mask() {
         let w = weights.get(i).copied().unwrap_or(0.0);
         let last = if s > 0.5 { 10.0 } else { t };
         close3(g.ci.get(k), Vec3::new(w, s + t, last));
-        close3(g.oi.get(k), Vec3::splat(3.0));
+        // arraylength = 3; u[1] = 2 + 1 read and written in one statement.
+        close3(g.oi.get(k), Vec3::splat(6.0));
     }
     // Index 3 happened on three points, reported once.
     let lines = host.lines.lock().unwrap();

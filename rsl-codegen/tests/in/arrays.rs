@@ -3,7 +3,8 @@
 //!   float w = weights[floor(s * 3)];      /* s = 1 reads past the end: 0, one warning */
 //!   float sum = acc[0] + acc[1];
 //!   if (s > 0.5) acc[1] = 10;
-//!   Ci = color(w, sum, acc[1]); Oi = color(arraylength(weights));
+//!   uniform float u[2] = {1, 2}; u[1] = u[1] + u[0];
+//!   Ci = color(w, sum, acc[1]); Oi = color(arraylength(weights) + u[1]);
 //! }
 use crate::builder::*;
 use rsl_frontend::ir::{Arg, ExprKind, Unit};
@@ -45,9 +46,22 @@ pub fn unit() -> Unit {
     let a1 = b.e(ExprKind::Element(acc, i1), T::FLOAT, V);
     let c = b.construct(T::COLOR, &[wv, sumv, a1]);
     let s5 = b.assign(ci, c);
+    let fa2 = T::Array(BaseType::Float, ArrayLen::Fixed(2));
+    let u = b.local("u", fa2, U);
+    let init =
+        b.e(ExprKind::Const(Const::Array(vec![Const::Float(1.0), Const::Float(2.0)])), fa2, K);
+    let u0 = b.assign(u, init);
+    let (i1, i1b, i0) = (b.f(1.0), b.f(1.0), b.f(0.0));
+    let (e1, e0) =
+        (b.e(ExprKind::Element(u, i1), T::FLOAT, U), b.e(ExprKind::Element(u, i0), T::FLOAT, U));
+    let sum10 = b.add(e1, e0);
+    let u1 = Stmt::Assign { place: Place::Element(u, i1b), value: sum10, span: Default::default() };
     let wts = b.e(ExprKind::Var(weights), fa3, U);
     let n = b.call("arraylength", vec![Arg::Value(wts)], T::FLOAT, U, false);
+    let i1 = b.f(1.0);
+    let e1 = b.e(ExprKind::Element(u, i1), T::FLOAT, U);
+    let n = b.add(n, e1);
     let nc = b.col(n);
     let s6 = b.assign(oi, nc);
-    b.finish(vec![s0, s1, s2, s3, if_(cond, vec![s4], vec![]), s5, s6])
+    b.finish(vec![s0, s1, s2, s3, if_(cond, vec![s4], vec![]), u0, u1, s5, s6])
 }

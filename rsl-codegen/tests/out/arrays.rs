@@ -82,9 +82,8 @@ impl ::std::default::Default for Arrays {
     fn default() -> Self {
         let ctx = &::rsl_runtime::context::ShadeCtx::standalone();
         let __seed = 0u32;
-        Self {
-            weights: ::std::vec![0.25f32, 0.5f32, 1f32],
-        }
+        let mut v0_weights: ::std::vec::Vec<f32> = ::std::vec![0.25f32, 0.5f32, 1f32];
+        Self { weights: v0_weights }
     }
 }
 #[allow(
@@ -165,6 +164,16 @@ impl ::rsl_runtime::shader::SurfaceShader for Arrays {
         let __n = g.len();
         let __seed = ::rsl_runtime::exec::grid_seed(g);
         let mut v0_weights: ::std::vec::Vec<f32> = self.weights.clone();
+        let mut v8_u: ::std::vec::Vec<f32> = ::std::vec![0.0f32; 2];
+        v8_u = ::std::vec![1f32, 2f32];
+        {
+            let (__i, __x) = (
+                1f32,
+                (::rsl_runtime::exec::get(ctx, "arrays.sl@300", true, &v8_u, 1f32)
+                    + ::rsl_runtime::exec::get(ctx, "arrays.sl@310", true, &v8_u, 0f32)),
+            );
+            ::rsl_runtime::exec::set(ctx, "arrays.sl@0", true, &mut v8_u, __i, __x);
+        }
         {
             for __gi in 0..::rsl_runtime::exec::gang_count(__n, GANG_W) {
                 let __base = __gi * GANG_W;
@@ -316,7 +325,18 @@ impl ::rsl_runtime::shader::SurfaceShader for Arrays {
                 ));
                 v5_Oi = ::rsl_runtime::gang::Lanes3::<
                     GANG_W,
-                >::splat(::rsl_runtime::glam::Vec3::splat(3f32));
+                >::splat(
+                    ::rsl_runtime::glam::Vec3::splat(
+                        (3f32
+                            + ::rsl_runtime::exec::get(
+                                ctx,
+                                "arrays.sl@360",
+                                true,
+                                &v8_u,
+                                1f32,
+                            )),
+                    ),
+                );
                 v4_Ci.store(&mut g.ci, __base, __tail);
                 v5_Oi.store(&mut g.oi, __base, __tail);
             }
