@@ -116,7 +116,11 @@ fn prelude(cx: &UnitCx, segs: &[Seg]) -> Result<Vec<TokenStream>> {
                 let init = match var.role {
                     VarRole::Param { .. } => {
                         let f = param_field(cx, id)?;
-                        let v = quote!(self.#f.clone());
+                        let v = if shape == Shape::S {
+                            quote!(self.#f.clone())
+                        } else {
+                            quote!(self.#f)
+                        };
                         match &space {
                             Some(s) => to_current(var.ty.base(), s, v, &site),
                             None => v,

@@ -18,6 +18,9 @@ mod params {
 mod arrays {
     include!("out/arrays.rs");
 }
+mod lit_moved {
+    include!("out/lit_moved.rs");
+}
 mod straight {
     include!("out/straight.rs");
 }
@@ -314,4 +317,26 @@ fn arrays_index_floor_check_and_mask() {
     let lines = host.lines.lock().unwrap();
     assert_eq!(lines.len(), 1, "{lines:?}");
     assert!(lines[0].contains("array index 3"), "{lines:?}");
+}
+
+#[test]
+fn lights_see_moved_points_at_grid_level() {
+    // One light in front at (0.5, 0.5, 0). The points move to z = 0.5, so L = from - P =
+    // (0.5 - u, 0.5 - v, -0.5) and Cl = 1 / |L|^2; N = (0,0,-1).
+    let lights = vec![pointlight_at(Vec3::new(0.5, 0.5, 0.0))];
+    let warnings = WarnOnce::default();
+    let host = rsl_runtime::services::DefaultServices;
+    let mut ctx = ShadeCtx::new(&host, &lights).with_warnings(&warnings);
+    let mut g = Grid::test_grid(3, 3);
+    lit_moved::LitMoved::default().surface(&mut g, &mut ctx);
+    for k in 0..g.len() {
+        let (u, v) = (g.u[k], g.v[k]);
+        close3(g.p.get(k), Vec3::new(u, v, 0.5));
+        let l = Vec3::new(0.5 - u, 0.5 - v, -0.5);
+        let cl = 1.0 / l.dot(l);
+        // diffuse: Cl * (normalize(L) . N), N = (0,0,-1).
+        let diffuse = cl * (0.5 / l.length());
+        let lit = if g.s[k] > 0.5 { cl } else { 0.0 };
+        close3(g.ci.get(k), Vec3::splat(lit + diffuse));
+    }
 }

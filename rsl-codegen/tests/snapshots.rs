@@ -15,6 +15,8 @@ mod cases {
     pub mod early_return;
     #[path = "in/lit_if.rs"]
     pub mod lit_if;
+    #[path = "in/lit_moved.rs"]
+    pub mod lit_moved;
     #[path = "in/nested_loops.rs"]
     pub mod nested_loops;
     #[path = "in/params.rs"]
@@ -115,4 +117,9 @@ fn params() {
 #[test]
 fn arrays() {
     check("arrays", cases::arrays::unit());
+}
+
+#[test]
+fn lit_moved() {
+    check("lit_moved", cases::lit_moved::unit());
 }

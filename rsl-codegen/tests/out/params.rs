@@ -271,9 +271,9 @@ impl ::rsl_runtime::shader::SurfaceShader for Params {
         let mut a1_result = self.result.to_vec(__n);
         let mut v2_center: ::rsl_runtime::glam::Vec3 = ::rsl_runtime::ops::matrix::transform_point(
             ::rsl_runtime::spaces::to_current(ctx, "shader", "params.sl@0"),
-            self.center.clone(),
+            self.center,
         );
-        let mut v4_total: f32 = self.total.clone();
+        let mut v4_total: f32 = self.total;
         let __a1 = v2_center;
         let __a2 = v2_center;
         v4_total = (__a1.x + __a2.y);

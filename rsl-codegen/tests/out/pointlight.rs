@@ -222,11 +222,11 @@ impl ::rsl_runtime::light::LightShader for Pointlight {
         let __n = g.len();
         let __seed = ::rsl_runtime::exec::grid_seed(g);
         let mut __lit = ::std::vec![false; __n];
-        let mut v0_intensity: f32 = self.intensity.clone();
-        let mut v1_lightcolor: ::rsl_runtime::glam::Vec3 = self.lightcolor.clone();
+        let mut v0_intensity: f32 = self.intensity;
+        let mut v1_lightcolor: ::rsl_runtime::glam::Vec3 = self.lightcolor;
         let mut v2_from: ::rsl_runtime::glam::Vec3 = ::rsl_runtime::ops::matrix::transform_point(
             ::rsl_runtime::spaces::to_current(ctx, "shader", "pointlight.sl@0"),
-            self.from.clone(),
+            self.from,
         );
         {
             for __gi in 0..::rsl_runtime::exec::gang_count(__n, GANG_W) {

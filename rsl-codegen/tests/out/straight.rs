@@ -186,8 +186,8 @@ impl ::rsl_runtime::shader::SurfaceShader for Straight {
     ) {
         let __n = g.len();
         let __seed = ::rsl_runtime::exec::grid_seed(g);
-        let mut v0_Kd: f32 = self.Kd.clone();
-        let mut v1_tint: ::rsl_runtime::glam::Vec3 = self.tint.clone();
+        let mut v0_Kd: f32 = self.Kd;
+        let mut v1_tint: ::rsl_runtime::glam::Vec3 = self.tint;
         let mut v7_k: f32 = 0.0f32;
         v7_k = (v0_Kd * 2f32);
         {
