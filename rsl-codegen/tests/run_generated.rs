@@ -21,6 +21,12 @@ mod arrays {
 mod lit_moved {
     include!("out/lit_moved.rs");
 }
+mod endless {
+    include!("out/endless.rs");
+}
+mod bump {
+    include!("out/bump.rs");
+}
 mod straight {
     include!("out/straight.rs");
 }
@@ -338,5 +344,34 @@ fn lights_see_moved_points_at_grid_level() {
         let diffuse = cl * (0.5 / l.length());
         let lit = if g.s[k] > 0.5 { cl } else { 0.0 };
         close3(g.ci.get(k), Vec3::splat(lit + diffuse));
+    }
+}
+
+#[test]
+fn a_loop_that_never_ends_stops_at_the_cap_and_warns_once() {
+    let host = Warnings::default();
+    let warnings = WarnOnce::default();
+    let mut ctx = ShadeCtx::new(&host, &[]).with_warnings(&warnings);
+    let mut g = Grid::test_grid(1, 1);
+    SurfaceShader::surface(&endless::Endless::default(), &mut g, &mut ctx);
+    // The body ran LOOP_CAP times (1e6 is exact in f32).
+    close3(g.ci.get(0), Vec3::splat(rsl_runtime::exec::LOOP_CAP as f32));
+    let lines = host.lines.lock().unwrap();
+    assert_eq!(lines.len(), 1, "{lines:?}");
+    assert!(lines[0].contains("loop stopped"), "{lines:?}");
+}
+
+#[test]
+fn displacement_then_calculatenormal() {
+    use rsl_runtime::shader::DisplacementShader;
+    let warnings = WarnOnce::default();
+    let mut ctx = ShadeCtx::standalone().with_warnings(&warnings);
+    let mut g = Grid::test_grid(4, 3);
+    bump::Bump::default().displacement(&mut g, &mut ctx);
+    for k in 0..g.len() {
+        // P moves by 0.1 N = (0, 0, -0.1); the moved surface is still the plane, so the
+        // computed normal is (0, 0, -1) (TESTGRID.md's orientation).
+        close3(g.p.get(k), Vec3::new(g.u[k], g.v[k], 0.9));
+        close3(g.n.get(k), Vec3::new(0.0, 0.0, -1.0));
     }
 }

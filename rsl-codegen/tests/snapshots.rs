@@ -9,10 +9,14 @@ mod builder;
 mod cases {
     #[path = "in/arrays.rs"]
     pub mod arrays;
+    #[path = "in/bump.rs"]
+    pub mod bump;
     #[path = "in/deriv_in_if.rs"]
     pub mod deriv_in_if;
     #[path = "in/early_return.rs"]
     pub mod early_return;
+    #[path = "in/endless.rs"]
+    pub mod endless;
     #[path = "in/lit_if.rs"]
     pub mod lit_if;
     #[path = "in/lit_moved.rs"]
@@ -122,4 +126,14 @@ fn arrays() {
 #[test]
 fn lit_moved() {
     check("lit_moved", cases::lit_moved::unit());
+}
+
+#[test]
+fn endless() {
+    check("endless", cases::endless::unit());
+}
+
+#[test]
+fn bump() {
+    check("bump", cases::bump::unit());
 }
