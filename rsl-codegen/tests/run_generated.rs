@@ -27,6 +27,12 @@ mod endless {
 mod bump {
     include!("out/bump.rs");
 }
+mod sun {
+    include!("out/sun.rs");
+}
+mod messages {
+    include!("out/messages.rs");
+}
 mod straight {
     include!("out/straight.rs");
 }
@@ -374,4 +380,33 @@ fn displacement_then_calculatenormal() {
         close3(g.p.get(k), Vec3::new(g.u[k], g.v[k], 0.9));
         close3(g.n.get(k), Vec3::new(0.0, 0.0, -1.0));
     }
+}
+
+#[test]
+fn solar_light_categories_and_light_messages() {
+    let key = sun::Sun::default();
+    let mut fill = sun::Sun::default();
+    fill.set_param("__category", &Value::String("fill".into())).unwrap();
+    let lights = vec![
+        LightInstance::new(Arc::new(key), Mat4::IDENTITY),
+        LightInstance::new(Arc::new(fill), Mat4::IDENTITY),
+    ];
+    assert_eq!(lights[1].categories, vec!["fill".to_string()]);
+    let warnings = WarnOnce::default();
+    let host = rsl_runtime::services::DefaultServices;
+    let mut ctx = ShadeCtx::new(&host, &lights).with_warnings(&warnings);
+    let mut g = Grid::test_grid(3, 2);
+    messages::Messages::default().surface(&mut g, &mut ctx);
+    for k in 0..g.len() {
+        // Only the "key" light: Cl = 1 times its output shade = 2; surface-side L = -dir =
+        // (0,0,-1), and L . N = 1.
+        close3(g.ci.get(k), Vec3::new(2.0, 2.0, 3.0));
+    }
+    // Both lights with the category expression "key|fill".
+    let mut both = messages::Messages::default();
+    both.set_param("which", &Value::String("key|fill".into())).unwrap();
+    let mut ctx = ShadeCtx::new(&host, &lights).with_warnings(&warnings);
+    let mut g = Grid::test_grid(3, 2);
+    both.surface(&mut g, &mut ctx);
+    close3(g.ci.get(4), Vec3::new(4.0, 4.0, 6.0));
 }

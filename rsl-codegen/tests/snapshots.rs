@@ -21,6 +21,8 @@ mod cases {
     pub mod lit_if;
     #[path = "in/lit_moved.rs"]
     pub mod lit_moved;
+    #[path = "in/messages.rs"]
+    pub mod messages;
     #[path = "in/nested_loops.rs"]
     pub mod nested_loops;
     #[path = "in/params.rs"]
@@ -31,6 +33,8 @@ mod cases {
     pub mod printf_varying;
     #[path = "in/straight.rs"]
     pub mod straight;
+    #[path = "in/sun.rs"]
+    pub mod sun;
     #[path = "in/uniform_loop.rs"]
     pub mod uniform_loop;
     #[path = "in/varying_if.rs"]
@@ -136,4 +140,14 @@ fn endless() {
 #[test]
 fn bump() {
     check("bump", cases::bump::unit());
+}
+
+#[test]
+fn sun() {
+    check("sun", cases::sun::unit());
+}
+
+#[test]
+fn messages() {
+    check("messages", cases::messages::unit());
 }
