@@ -21,8 +21,8 @@
 //! - **Run-time problems** warn once per site through `ShadeCtx::warn_once`, with a site
 //!   "FILE:LINE:COL" when [`EmitOptions::locate`] is given (else "FILE@BYTE"): unknown spaces
 //!   and colour spaces (identity / unchanged), singular matrices (identity), bad component
-//!   indices, bad spline knot counts, bad formats, and loops that run [`LOOP_CAP`] iterations
-//!   (they stop). Float division by zero gives the IEEE result (inf or NaN) and does **not**
+//!   indices, bad spline knot counts, bad formats, and loops that run
+//!   `rsl_runtime::exec::LOOP_CAP` (1e6) iterations (they stop there). Float division by zero gives the IEEE result (inf or NaN) and does **not**
 //!   warn: a check in every division of every fused loop costs more than it tells.
 //! - **printf** prints once per active point, lane by lane, gang by gang (flat index order for
 //!   one call; two calls in one loop interleave per gang of 8 points). A printf of uniform values
@@ -36,8 +36,6 @@
 //!   (RSL names such as `Kd` are kept), `unused_labels`, `unreachable_code`, and
 //!   `clippy::all`, `clippy::pedantic`, `clippy::nursery` (the code mirrors the RSL source, so
 //!   whatever a shader writes — `x * 0`, `x == x`, 3.14159 — must not become a lint error).
-//!
-//! [`LOOP_CAP`]: https://docs.rs/rsl-runtime (rsl_runtime::exec::LOOP_CAP, 1e6 iterations)
 
 mod arrays;
 mod builtins;
