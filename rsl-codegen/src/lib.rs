@@ -22,7 +22,8 @@
 //!   "FILE:LINE:COL" when [`EmitOptions::locate`] is given (else "FILE@BYTE"): unknown spaces
 //!   and colour spaces (identity / unchanged), singular matrices (identity), bad component
 //!   indices, bad spline knot counts, bad formats, and loops that run
-//!   `rsl_runtime::exec::LOOP_CAP` (1e6) iterations (they stop there). Float division by zero gives the IEEE result (inf or NaN) and does **not**
+//!   `rsl_runtime::exec::LOOP_CAP` (1e6) iterations (they stop there). Float division by
+//!   zero gives the IEEE result (inf or NaN) and does **not**
 //!   warn: a check in every division of every fused loop costs more than it tells.
 //! - **printf** prints once per active point, lane by lane, gang by gang (flat index order for
 //!   one call; two calls in one loop interleave per gang of 8 points). A printf of uniform values
