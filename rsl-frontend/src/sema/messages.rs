@@ -779,6 +779,11 @@ pub fn read_before_assigned(name: &str) -> String {
     format!("`{name}` is read here, but on some path it has not been given a value yet")
 }
 
+/// A builtin that is valid RSL but not translated to Rust yet (checking goes on).
+pub(crate) fn not_yet_translatable(unsupported: &str) -> String {
+    format!("{unsupported}; the shader checks, but cannot be compiled to Rust until it is")
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -802,9 +807,4 @@ mod tests {
             "twice takes 1 argument but 2 were given"
         );
     }
-}
-
-/// A builtin that is valid RSL but not translated to Rust yet (checking goes on).
-pub(crate) fn not_yet_translatable(unsupported: &str) -> String {
-    format!("{unsupported}; the shader checks, but cannot be compiled to Rust until it is")
 }
