@@ -17,15 +17,21 @@ pub use glam;
 
 pub mod context;
 pub mod derivatives;
+pub mod exec;
 pub mod gang;
 pub mod grid;
+pub mod illum;
 pub mod info;
 pub mod light;
 pub mod ops;
+pub mod params;
 pub mod registry;
 pub mod services;
 pub mod shader;
+pub mod spaces;
 pub mod value;
+pub mod varying;
+pub mod wide;
 
 /// Brings in the shaders a build script compiled with `rsl_codegen::compile_dir` (or a
 /// `Builder` with the default output folder): one `pub mod NAME` per shader, and
