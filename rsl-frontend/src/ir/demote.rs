@@ -20,13 +20,17 @@ use crate::syntax::ast::ShaderKind;
 
 /// Demotes the candidates of `body` that can be uniform; updates the classes of `vars` and of
 /// the body's expressions. `derived` maps the variables whose class is the join of some
-/// expressions' classes to those expressions. Returns the candidates made uniform.
+/// expressions' classes to those expressions. `declared_at` gives, for locals, the size of the
+/// arena when they were declared: a write under a mask whose construct began before that is
+/// a write to a local of the masked code, which may still be uniform
+/// ([`mask::declared_inside`]). Returns the candidates made uniform.
 pub fn demote(
     body: &mut Body,
     vars: &mut [Var],
     kind: Option<ShaderKind>,
     candidates: &HashSet<VarId>,
     derived: &HashMap<VarId, Vec<ExprId>>,
+    declared_at: &HashMap<VarId, u32>,
 ) -> Vec<VarId> {
     let mut assumed: Vec<Class> = vars.iter().map(|v| v.class).collect();
     let valid = |v: &VarId| (v.0 as usize) < assumed.len();
@@ -47,9 +51,13 @@ pub fn demote(
                 varying.push(*v);
             }
         }
-        mask::walk(&body.block, &class_of, &mut |s, cause| {
-            writes(s, body, &class_of, cause.is_some(), &mut |v, c| {
-                if c == Class::Varying && is_cand.contains(&v) {
+        mask::walk(&body.block, &class_of, &mut |s, m| {
+            writes(s, body, &class_of, &mut |v, c| {
+                if !is_cand.contains(&v) {
+                    return;
+                }
+                let masked = m.for_var(declared_at.get(&v).copied()).is_masked();
+                if c == Class::Varying || masked {
                     varying.push(v);
                 }
             });
@@ -86,22 +94,20 @@ pub fn demote(
 }
 
 /// Calls `f(var, class)` for each variable statement `s` writes directly, with the class of
-/// what it writes (varying when the statement is masked).
+/// what it writes.
 fn writes(
     s: &Stmt,
     body: &Body,
     class_of: &dyn Fn(ExprId) -> Class,
-    masked: bool,
     f: &mut dyn FnMut(VarId, Class),
 ) {
-    let masked_or = |c: Class| if masked { Class::Varying } else { c };
     let place_class = |p: &Place, c: Class| match p {
         Place::Var(_) => c,
         Place::Element(_, i) => c.join(class_of(*i)),
     };
     match s {
         Stmt::Assign { place, value, .. } => {
-            f(visit::place_var(place), masked_or(place_class(place, class_of(*value))));
+            f(visit::place_var(place), place_class(place, class_of(*value)));
         }
         Stmt::Illuminance(il) => {
             for (_, v) in &il.receive {
@@ -130,7 +136,7 @@ fn writes(
                     };
                     for a in args {
                         if let Arg::Out(p) = a {
-                            f(visit::place_var(p), masked_or(place_class(p, c)));
+                            f(visit::place_var(p), place_class(p, c));
                         }
                     }
                 }

@@ -33,6 +33,22 @@ pub enum CauseKind {
     Condition,
     /// A lighting construct (illuminance, illuminate, solar, gather) runs per point and light.
     Lighting,
+    /// Some points left the enclosing loop, region or method early; the expression is the
+    /// varying condition under which they did.
+    Escape,
+}
+
+/// Of two causes that both mask some code, the one of the innermost construct: expressions
+/// are numbered in the order lowering makes them, so the later expression belongs to the
+/// construct that began later, inside the other. A cause without an expression (a `solar`
+/// without a cone) counts as outermost.
+pub fn innermost(a: Option<Cause>, b: Option<Cause>) -> Option<Cause> {
+    let key = |c: &Cause| c.expr.map_or(-1, |e| i64::from(e.0));
+    match (a, b) {
+        (Some(x), Some(y)) => Some(if key(&y) > key(&x) { y } else { x }),
+        (x, None) => x,
+        (None, y) => y,
+    }
 }
 
 /// A way out of the current code taken by some points only.
@@ -60,25 +76,60 @@ impl Escapes {
         }
     }
 
-    fn first_cause(&self) -> Option<Cause> {
-        self.0.first().map(|(_, c)| *c)
+    fn innermost_cause(&self) -> Option<Cause> {
+        self.0.iter().fold(None, |acc, (_, c)| innermost(acc, Some(*c)))
     }
 }
 
-/// Walks `block`, calling `visit(stmt, cause)` for every statement (nested ones included,
-/// parents first) with the reason it is masked, or `None` when it runs for all points of the
-/// code around it. `class_of` gives the class of a condition.
-pub fn walk(
-    block: &Block,
-    class_of: &dyn Fn(ExprId) -> Class,
-    visit: &mut dyn FnMut(&Stmt, Option<Cause>),
-) {
+/// Walks `block`, calling `visit(stmt, mask)` for every statement (nested ones included,
+/// parents first) with what masks it (nothing when it runs for all points of the code
+/// around it). `class_of` gives the class of a condition.
+///
+/// A variable made after the cause's expression (a local of the masked construct, such as a
+/// loop counter inside a function inlined into an illuminance body) lives only while that
+/// mask holds, so writing it under the mask is harmless; the passes use [`declared_inside`].
+pub fn walk(block: &Block, class_of: &dyn Fn(ExprId) -> Class, visit: &mut dyn FnMut(&Stmt, Mask)) {
     let mut w = Walker { class_of, visit: Some(visit), memo: HashMap::new() };
-    w.block(block, None);
+    w.block(block, Mask::default());
+}
+
+/// What masks a statement: the innermost varying condition or lighting construct around it,
+/// and the innermost varying escape before it (points that left the loop, region or method
+/// under a varying condition).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Mask {
+    pub cond: Option<Cause>,
+    pub escape: Option<Cause>,
+}
+
+impl Mask {
+    /// The innermost cause of either kind.
+    pub fn any(&self) -> Option<Cause> {
+        innermost(self.cond, self.escape)
+    }
+
+    pub fn is_masked(&self) -> bool {
+        self.cond.is_some() || self.escape.is_some()
+    }
+
+    /// The mask as it concerns a variable declared when the arena had `declared_at`
+    /// expressions: constructs that began before it was declared do not count.
+    pub fn for_var(&self, declared_at: Option<u32>) -> Mask {
+        let keep = |c: Option<Cause>| c.filter(|c| !declared_inside(declared_at, c));
+        Mask { cond: keep(self.cond), escape: keep(self.escape) }
+    }
+
+    fn with_cond(self, c: Option<Cause>) -> Mask {
+        Mask { cond: innermost(self.cond, c), ..self }
+    }
+
+    fn with_escape(self, c: Option<Cause>) -> Mask {
+        Mask { escape: innermost(self.escape, c), ..self }
+    }
 }
 
 /// The visitor of [`walk`].
-type Visit<'a, 'v> = &'a mut (dyn FnMut(&Stmt, Option<Cause>) + 'v);
+type Visit<'a, 'v> = &'a mut (dyn FnMut(&Stmt, Mask) + 'v);
 
 struct Walker<'a, 'v> {
     class_of: &'a dyn Fn(ExprId) -> Class,
@@ -93,29 +144,28 @@ impl Walker<'_, '_> {
         (self.class_of)(e) == Class::Varying
     }
 
-    fn block(&mut self, block: &Block, cause: Option<Cause>) -> Escapes {
-        let mut cause = cause;
+    fn block(&mut self, block: &Block, mask: Mask) -> Escapes {
+        let mut mask = mask;
         let mut out = Escapes::default();
         for s in &block.stmts {
-            let e = self.stmt(s, cause);
-            if cause.is_none() {
-                cause = e.first_cause();
-            }
+            let e = self.stmt(s, mask);
+            mask = mask.with_escape(e.innermost_cause());
             out.merge(e);
         }
         out
     }
 
-    fn stmt(&mut self, s: &Stmt, cause: Option<Cause>) -> Escapes {
+    fn stmt(&mut self, s: &Stmt, mask: Mask) -> Escapes {
         if let Some(v) = self.visit.as_mut() {
-            v(s, cause);
+            v(s, mask);
         }
         let mut out = Escapes::default();
         let escape = |e: Escape, out: &mut Escapes| {
-            if let Some(c) = cause {
-                out.add(e, c);
+            if let Some(c) = mask.any() {
+                out.add(e, Cause { kind: CauseKind::Escape, ..c });
             }
         };
+        let lighting = |expr: Option<ExprId>| Some(Cause { expr, kind: CauseKind::Lighting });
         match s {
             Stmt::Assign { .. } | Stmt::Eval(_) => {}
             Stmt::Break(n) => escape(Escape::Break(*n), &mut out),
@@ -123,21 +173,21 @@ impl Walker<'_, '_> {
             Stmt::Exit => escape(Escape::Exit, &mut out),
             Stmt::Return(_) => escape(Escape::Return, &mut out),
             Stmt::If { cond, then, else_ } => {
-                let inner = cause.or(self.cond_cause(*cond));
+                let inner = mask.with_cond(self.cond_cause(*cond));
                 out.merge(self.block(then, inner));
                 out.merge(self.block(else_, inner));
             }
             Stmt::Loop { cond, body, step } => {
-                let inner = cause.or(self.cond_cause(*cond));
+                let inner = mask.with_cond(self.cond_cause(*cond));
                 let analysed = self.analyse_loop(s, body, step, inner);
                 let leaving = analysed
                     .0
                     .iter()
-                    .find(|(e, _)| !matches!(e, Escape::Continue(1)))
-                    .map(|(_, c)| *c);
-                let loop_cause = inner.or(leaving);
-                let mut inside = self.block(body, loop_cause);
-                inside.merge(self.block(step, loop_cause));
+                    .filter(|(e, _)| !matches!(e, Escape::Continue(1)))
+                    .fold(None, |acc, (_, c)| innermost(acc, Some(*c)));
+                let loop_mask = inner.with_escape(leaving);
+                let mut inside = self.block(body, loop_mask);
+                inside.merge(self.block(step, loop_mask));
                 for (e, c) in inside.0 {
                     match e {
                         Escape::Break(n) if n > 1 => out.add(Escape::Break(n - 1), c),
@@ -148,30 +198,26 @@ impl Walker<'_, '_> {
                 }
             }
             Stmt::Region(b) => {
-                for (e, c) in self.block(b, cause).0 {
+                for (e, c) in self.block(b, mask).0 {
                     if e != Escape::Exit {
                         out.add(e, c);
                     }
                 }
             }
             Stmt::Illuminance(il) => {
-                let c =
-                    cause.or(Some(Cause { expr: Some(il.position), kind: CauseKind::Lighting }));
-                out.merge(self.block(&il.body, c));
+                out.merge(self.block(&il.body, mask.with_cond(lighting(Some(il.position)))));
             }
             Stmt::Illuminate { position, body, .. } => {
-                let c = cause.or(Some(Cause { expr: Some(*position), kind: CauseKind::Lighting }));
-                out.merge(self.block(body, c));
+                out.merge(self.block(body, mask.with_cond(lighting(Some(*position)))));
             }
             Stmt::Solar { cone, body } => {
-                let expr = cone.map(|(axis, _)| axis);
-                let c = cause.or(Some(Cause { expr, kind: CauseKind::Lighting }));
-                out.merge(self.block(body, c));
+                let m = mask.with_cond(lighting(cone.map(|(axis, _)| axis)));
+                out.merge(self.block(body, m));
             }
             Stmt::Gather(g) => {
-                let c = cause.or(Some(Cause { expr: Some(g.position), kind: CauseKind::Lighting }));
-                out.merge(self.block(&g.body, c));
-                out.merge(self.block(&g.else_body, c));
+                let m = mask.with_cond(lighting(Some(g.position)));
+                out.merge(self.block(&g.body, m));
+                out.merge(self.block(&g.else_body, m));
             }
         }
         out
@@ -182,22 +228,25 @@ impl Walker<'_, '_> {
     }
 
     /// The escapes of a loop's body and step when entered with `cause`, without visiting.
-    fn analyse_loop(
-        &mut self,
-        s: &Stmt,
-        body: &Block,
-        step: &Block,
-        cause: Option<Cause>,
-    ) -> Escapes {
-        let key = (s as *const Stmt as usize, cause.is_some());
+    fn analyse_loop(&mut self, s: &Stmt, body: &Block, step: &Block, mask: Mask) -> Escapes {
+        let key = (s as *const Stmt as usize, mask.is_masked());
         if let Some(e) = self.memo.get(&key) {
             return e.clone();
         }
         let saved = self.visit.take();
-        let mut e = self.block(body, cause);
-        e.merge(self.block(step, cause));
+        let mut e = self.block(body, mask);
+        e.merge(self.block(step, mask));
         self.visit = saved;
         self.memo.insert(key, e.clone());
         e
+    }
+}
+
+/// Whether a variable whose declaration came when the arena had `declared_at` expressions is
+/// local to the construct of `cause` (made after the construct began).
+pub fn declared_inside(declared_at: Option<u32>, cause: &Cause) -> bool {
+    match (declared_at, cause.expr) {
+        (Some(d), Some(e)) => d > e.0,
+        _ => false,
     }
 }

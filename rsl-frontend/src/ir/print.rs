@@ -3,8 +3,10 @@
 //!
 //! A unit starts with its variables, one per line (`param 0 Kd: uniform float = 0.5`,
 //! `local h: varying float`, `temp $t: uniform float`, `global Ci: varying color (written)`),
-//! then its bodies. Assignments print the class and type of the stored value:
-//! `h: varying float = add(mul(sin(mul(s, k)), 0.5), 0.5)`. Operators print as names
+//! then its bodies. Assignments print the class and type of the place, and the class of the
+//! value when it differs: `h: varying float = add(mul(sin(mul(s, k)), 0.5), 0.5)`,
+//! `c: varying color = uniform color(0, 0, 0)`. Conditions print their class
+//! (`if varying gt(u, 0.5) {`). Operators print as names
 //! (`add sub mul div dot cross lt le gt ge eq ne and or neg not`), `select(c, a, b)` is `?:`,
 //! `color(x)` a conversion, `color(a, b, c)` a constructor, `&x` an output argument. A builtin
 //! name with `#n` is signature `n` of an overloaded name; `!` after the name marks a grid
@@ -155,8 +157,17 @@ impl<'a> Printer<'a> {
         match s {
             Stmt::Assign { place, value, .. } => {
                 let v = body.expr(*value);
+                let var = self.unit.vars.get(super::visit::place_var(place).0 as usize);
+                let (class, ty) = match (var, place) {
+                    (Some(var), Place::Var(_)) => (var.class, var.ty),
+                    (Some(var), Place::Element(..)) => {
+                        (var.class, var.ty.element().map_or(v.ty, Type::Base))
+                    }
+                    (None, _) => (v.class, v.ty),
+                };
+                let note = if v.class == class { String::new() } else { format!("{} ", v.class) };
                 let text =
-                    format!("{}: {} {} = {}", self.place(body, place), v.class, v.ty, e(*value));
+                    format!("{}: {class} {ty} = {note}{}", self.place(body, place), e(*value));
                 self.line(out, depth, &text);
             }
             Stmt::Eval(id) => self.line(out, depth, &e(*id)),
@@ -297,7 +308,6 @@ impl<'a> Printer<'a> {
     }
 
     fn konst(&self, c: &Const, ty: Type) -> String {
-        let _ = self.unit;
         konst(c, ty)
     }
 }

@@ -63,6 +63,9 @@ pub(crate) struct BodyBuilder {
     pub exempt: HashSet<ir::VarId>,
     /// Variables varying only by default: demotion may make them uniform.
     pub candidates: HashSet<ir::VarId>,
+    /// For each local declared in this body: how many expressions the arena had then (see
+    /// [`crate::ir::mask::declared_inside`]).
+    pub declared_at: HashMap<ir::VarId, u32>,
     /// The body has a `return` outside any inlined call (a shader body or a method).
     pub returns: bool,
 }

@@ -19,9 +19,10 @@ use super::builder::Lowerer;
 use super::messages;
 use super::report::Problem;
 use crate::ir::builtin::{self as bi, ArgKind, Written};
-use crate::ir::mask::{Cause, CauseKind};
+use crate::ir::mask::{Cause, CauseKind, Mask};
 use crate::ir::{Arg, Const, ExprId, ExprKind, Place, Stmt, visit};
 use crate::sema::types::Class;
+use crate::source::Span;
 
 /// The class of a local variable (of a shader body, function or method).
 pub(crate) fn local_class(declared: Option<Class>) -> Class {
@@ -39,17 +40,50 @@ pub(crate) fn member_class(declared: Option<Class>) -> Class {
 }
 
 impl Lowerer<'_, '_> {
-    /// Checks the body being built (its block must be closed) against the class rules.
-    pub fn check_classes(&mut self, block: &crate::ir::Block) {
+    /// Checks the assignments of the body being built (its block given apart) against the
+    /// class rules, with the classes lowering decided (before demotion).
+    pub fn check_assignments(&mut self, block: &crate::ir::Block) {
         let mut found: Vec<(Problem, Option<u32>)> = Vec::new();
         {
             let body = &self.cur.body;
             let class_of = |e: ExprId| body.expr(e).class;
             let this = &*self;
-            crate::ir::mask::walk(block, &class_of, &mut |s, cause| {
-                this.check_stmt(s, cause, &mut found);
+            crate::ir::mask::walk(block, &class_of, &mut |s, mask| {
+                this.check_stmt(s, mask, &mut found);
             });
         }
+        self.report_all(found);
+    }
+
+    /// Checks that the arguments that must be uniform are, with the classes after demotion:
+    /// a local that only ever holds one value per grid (`string space = "world";`) is fine
+    /// as a space name although it is varying by default.
+    pub fn check_uniform_args(&mut self, block: &crate::ir::Block) {
+        let mut found: Vec<(Problem, Option<u32>)> = Vec::new();
+        visit::for_each_stmt(block, &mut |s| {
+            match s {
+                Stmt::Illuminance(il) => {
+                    if let Some(c) = il.category {
+                        self.category(c, "illuminance", &mut found);
+                    }
+                }
+                Stmt::Gather(g) => self.category(g.category, "gather", &mut found),
+                _ => {}
+            }
+            for root in visit::stmt_exprs(s) {
+                for id in visit::subtree(&self.cur.body.exprs, root) {
+                    if let ExprKind::Builtin { builtin, args, .. } = &self.expr(id).kind {
+                        if let Some(entry) = bi::entry(*builtin) {
+                            self.check_args(id, entry, args, &mut found);
+                        }
+                    }
+                }
+            }
+        });
+        self.report_all(found);
+    }
+
+    fn report_all(&mut self, found: Vec<(Problem, Option<u32>)>) {
         for (p, origin) in found {
             let calls = self.calls(origin);
             self.report.report(p, &calls);
@@ -60,7 +94,7 @@ impl Lowerer<'_, '_> {
         self.cur.origin.get(e.0 as usize).copied().flatten()
     }
 
-    fn check_stmt(&self, s: &Stmt, cause: Option<Cause>, found: &mut Vec<(Problem, Option<u32>)>) {
+    fn check_stmt(&self, s: &Stmt, mask: Mask, found: &mut Vec<(Problem, Option<u32>)>) {
         if let Stmt::Assign { place, value, span } = s {
             let v = visit::place_var(place);
             let var = self.var(v);
@@ -72,33 +106,46 @@ impl Lowerer<'_, '_> {
                     let p = Problem::error(self.span(at), messages::varying_to_uniform(&var.name))
                         .label(messages::varying_value_label());
                     found.push((p, self.origin(*value)));
-                } else if let Some(c) = cause {
-                    let p = self.under_varying(&var.name, *span, c);
+                } else if let Some(p) = self.masked_write(v, &var.name, *span, mask) {
                     found.push((p, self.origin(*value)));
                 }
             }
-        }
-        match s {
-            Stmt::Illuminance(il) => {
-                if let Some(c) = il.category {
-                    self.category(c, "illuminance", found);
-                }
-            }
-            Stmt::Gather(g) => self.category(g.category, "gather", found),
-            _ => {}
         }
         for root in visit::stmt_exprs(s) {
             for id in visit::subtree(&self.cur.body.exprs, root) {
                 if let ExprKind::Builtin { builtin, args, .. } = &self.expr(id).kind {
                     if let Some(entry) = bi::entry(*builtin) {
-                        self.check_call(id, entry, args, cause, found);
+                        self.check_outputs(id, entry, args, mask, found);
                     }
                 }
             }
         }
     }
 
-    fn under_varying(&self, name: &str, span: crate::source::Span, c: Cause) -> Problem {
+    /// The problem with writing the uniform `v` under `mask`, if any: an error under a
+    /// varying condition, a warning after a varying escape. Constructs that began before `v`
+    /// was declared do not count (writing a local of the masked code is harmless).
+    fn masked_write(
+        &self,
+        v: crate::ir::VarId,
+        name: &str,
+        span: Span,
+        mask: Mask,
+    ) -> Option<Problem> {
+        let mask = mask.for_var(self.cur.declared_at.get(&v).copied());
+        if let Some(c) = mask.cond {
+            return Some(self.under_varying(name, span, c));
+        }
+        let c = mask.escape?;
+        let mut p = Problem::warning(span, messages::uniform_after_escape(name))
+            .note(messages::uniform_after_escape_note(name));
+        if let Some(e) = c.expr {
+            p = p.with_label(self.span(e), messages::escape_label());
+        }
+        Some(p)
+    }
+
+    fn under_varying(&self, name: &str, span: Span, c: Cause) -> Problem {
         let mut p = Problem::error(span, messages::uniform_under_varying(name))
             .note(messages::uniform_under_varying_note(name));
         match (c.expr, c.kind) {
@@ -107,6 +154,9 @@ impl Lowerer<'_, '_> {
             }
             (Some(e), CauseKind::Lighting) => {
                 p = p.with_label(self.span(e), messages::lighting_label());
+            }
+            (Some(e), CauseKind::Escape) => {
+                p = p.with_label(self.span(e), messages::escape_label());
             }
             (None, _) => p = p.note(messages::solar_note()),
         }
@@ -126,77 +176,83 @@ impl Lowerer<'_, '_> {
         }
     }
 
-    fn check_call(
+    fn check_args(
         &self,
         call: ExprId,
         entry: &crate::builtins::Builtin,
         args: &[Arg],
-        cause: Option<Cause>,
         found: &mut Vec<(Problem, Option<u32>)>,
     ) {
         let kinds = bi::arg_kinds(entry, args.len());
         let fname = entry.sig.name.as_str();
         let origin = self.origin(call);
         for (k, a) in args.iter().enumerate() {
-            match a {
-                Arg::Value(e) => {
-                    if self.class(*e) != Class::Varying {
-                        continue;
-                    }
-                    let name = self.name_of(*e);
-                    let message = match kinds[k] {
-                        ArgKind::Param(i) if entry.sig.params[i].uniform => {
-                            Some(messages::uniform_builtin_arg(
-                                &entry.sig.params[i].name,
-                                fname,
-                                name.as_deref(),
-                            ))
-                        }
-                        ArgKind::ParamName => Some(messages::uniform_param_name(fname)),
-                        ArgKind::ParamValue(n) => {
-                            let pname = match args.get(n) {
-                                Some(Arg::Value(ne)) => match &self.expr(*ne).kind {
-                                    ExprKind::Const(Const::String(s)) => Some(s.clone()),
-                                    _ => None,
-                                },
-                                _ => None,
-                            };
-                            pname
-                                .filter(|p| {
-                                    entry
-                                        .props
-                                        .named_params
-                                        .iter()
-                                        .any(|np| np.name == p && np.uniform)
-                                })
-                                .map(|p| messages::uniform_named_value(&p, fname, name.as_deref()))
-                        }
+            let Arg::Value(e) = a else { continue };
+            if self.class(*e) != Class::Varying {
+                continue;
+            }
+            let name = self.name_of(*e);
+            let message = match kinds[k] {
+                ArgKind::Param(i) if entry.sig.params[i].uniform => {
+                    Some(messages::uniform_builtin_arg(
+                        &entry.sig.params[i].name,
+                        fname,
+                        name.as_deref(),
+                    ))
+                }
+                ArgKind::ParamName => Some(messages::uniform_param_name(fname)),
+                ArgKind::ParamValue(n) => {
+                    let pname = match args.get(n) {
+                        Some(Arg::Value(ne)) => match &self.expr(*ne).kind {
+                            ExprKind::Const(Const::String(s)) => Some(s.clone()),
+                            _ => None,
+                        },
                         _ => None,
                     };
-                    if let Some(m) = message {
-                        let p = Problem::error(self.span(*e), m)
-                            .label(messages::varying_value_label())
-                            .note(messages::uniform_required_note());
-                        found.push((p, origin));
-                    }
+                    pname
+                        .filter(|p| {
+                            entry.props.named_params.iter().any(|np| np.name == p && np.uniform)
+                        })
+                        .map(|p| messages::uniform_named_value(&p, fname, name.as_deref()))
                 }
-                Arg::Out(place) => {
-                    let v = visit::place_var(place);
-                    let var = self.var(v);
-                    if var.class != Class::Uniform || self.cur.exempt.contains(&v) {
-                        continue;
-                    }
-                    let span = self.span(call);
-                    let written = bi::written(entry, self.class(call));
-                    let index_varying =
-                        matches!(place, Place::Element(_, i) if self.class(*i) == Class::Varying);
-                    if written == Written::Class(Class::Varying) || index_varying {
-                        let p = Problem::error(span, messages::varying_to_uniform(&var.name))
-                            .label("this call writes a varying value");
-                        found.push((p, origin));
-                    } else if let (Some(c), Written::Class(_)) = (cause, written) {
-                        found.push((self.under_varying(&var.name, span, c), origin));
-                    }
+                _ => None,
+            };
+            if let Some(m) = message {
+                let p = Problem::error(self.span(*e), m)
+                    .label(messages::varying_value_label())
+                    .note(messages::uniform_required_note());
+                found.push((p, origin));
+            }
+        }
+    }
+
+    fn check_outputs(
+        &self,
+        call: ExprId,
+        entry: &crate::builtins::Builtin,
+        args: &[Arg],
+        mask: Mask,
+        found: &mut Vec<(Problem, Option<u32>)>,
+    ) {
+        let origin = self.origin(call);
+        for a in args {
+            let Arg::Out(place) = a else { continue };
+            let v = visit::place_var(place);
+            let var = self.var(v);
+            if var.class != Class::Uniform || self.cur.exempt.contains(&v) {
+                continue;
+            }
+            let span = self.span(call);
+            let written = bi::written(entry, self.class(call));
+            let index_varying =
+                matches!(place, Place::Element(_, i) if self.class(*i) == Class::Varying);
+            if written == Written::Class(Class::Varying) || index_varying {
+                let p = Problem::error(span, messages::varying_to_uniform(&var.name))
+                    .label(messages::call_writes_varying());
+                found.push((p, origin));
+            } else if let Written::Class(_) = written {
+                if let Some(p) = self.masked_write(v, &var.name, span, mask) {
+                    found.push((p, origin));
                 }
             }
         }

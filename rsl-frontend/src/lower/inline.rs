@@ -17,7 +17,7 @@ use super::builder::{Binding, Frame, Instance, Lowerer, MAX_INLINE_DEPTH};
 use super::expr::{Target, Want};
 use super::messages;
 use super::report::Problem;
-use crate::ir::{self, ExprId, ExprKind, Place, Stmt, VarRole};
+use crate::ir::{self, Arg, ExprId, ExprKind, Place, Stmt, VarRole};
 use crate::sema::typed_ast::{self as t, ExprKind as K, FuncId, StmtKind};
 use crate::sema::types::{Class, Type};
 use crate::source::Span;
@@ -229,10 +229,21 @@ impl Lowerer<'_, '_> {
         Binding::Var(v)
     }
 
-    /// A direct call of a method of the same class: it stays a method call on `this`.
+    /// A direct call of a method of the same class: it stays a method call on `this`, with
+    /// the method's output parameters passed as places.
     fn call_own_method(&mut self, f: &t::Function, args: &[t::Expr], span: Span) -> Option<ExprId> {
         let this = self.push(ExprKind::This, Type::SHADER, Class::Uniform, span);
-        let args = self.method_args(args);
+        let mut out = Vec::with_capacity(args.len());
+        for (k, a) in args.iter().enumerate() {
+            let output = f.params.get(k).is_some_and(|p| self.prog.var(*p).output);
+            if output {
+                let tgt = self.target(a);
+                out.push(Arg::Out(self.target_place(tgt, a.span)));
+            } else {
+                out.push(Arg::Value(self.value(a, Want::default())));
+            }
+        }
+        let args = out;
         let kind = ExprKind::MethodCall { base: this, method: f.name.clone(), args };
         let ty = f.ret;
         let id = self.push(kind, ty, Class::Varying, span);
@@ -249,9 +260,9 @@ impl Lowerer<'_, '_> {
 fn assigned_masked(block: &ir::Block, body: &ir::Body, var: ir::VarId) -> bool {
     let mut masked = false;
     let class_of = |e: ExprId| body.expr(e).class;
-    ir::mask::walk(block, &class_of, &mut |s, cause| {
+    ir::mask::walk(block, &class_of, &mut |s, mask| {
         if let Stmt::Assign { place: Place::Var(v), .. } = s {
-            if *v == var && cause.is_some() {
+            if *v == var && mask.is_masked() {
                 masked = true;
             }
         }

@@ -18,6 +18,10 @@ pub(crate) fn varying_value_label() -> &'static str {
     "this value is varying"
 }
 
+pub(crate) fn call_writes_varying() -> &'static str {
+    "this call writes a varying value"
+}
+
 pub(crate) fn uniform_under_varying(var: &str) -> String {
     format!("assignment to uniform `{var}` depends on a varying condition")
 }
@@ -27,6 +31,21 @@ pub(crate) fn uniform_under_varying_note(var: &str) -> String {
         "points that take different paths would need different values of `{var}`: declare \
          `{var}` varying, or assign it outside the varying code"
     )
+}
+
+pub(crate) fn uniform_after_escape(var: &str) -> String {
+    format!(
+        "uniform `{var}` is assigned after some points left early under a varying condition; \
+         those points see the value it has when the last point leaves"
+    )
+}
+
+pub(crate) fn uniform_after_escape_note(var: &str) -> String {
+    format!("declare `{var}` varying to give each point its own value")
+}
+
+pub(crate) fn escape_label() -> &'static str {
+    "some points leave early when this varying condition holds"
 }
 
 pub(crate) fn varying_condition_label() -> &'static str {

@@ -63,10 +63,8 @@ fn lower_unit(
         UnitKind::Class => None,
     };
     let mut low = Lowerer::new(prog, Reporter::new(map, diags), kind);
+    let errors_before = low.report.error_count();
     low.declare_params(unit);
-    for g in &unit.globals {
-        low.global_var(*g);
-    }
     let members = low.declare_members(unit);
     let params = low.lower_defaults(unit);
     let defaults = low.finish_body();
@@ -118,7 +116,11 @@ fn lower_unit(
         span: unit.span,
     };
     mark_written_globals(&mut out);
-    if let Err(problems) = ir::validate::validate_unit(&out) {
+    // After a class error the IR is known to break the class rules; otherwise any problem
+    // validation finds is a bug of lowering.
+    let clean = low.report.error_count() == errors_before;
+    let result = if clean { ir::validate::validate_unit(&out) } else { Ok(()) };
+    if let Err(problems) = result {
         let text = problems.join("; ");
         low.report.report(
             Problem::error(unit.span, messages::internal(&format!("invalid IR: {text}"))),
@@ -135,11 +137,22 @@ impl Lowerer<'_, '_> {
         if self.cur.returns {
             block = ir::Block { stmts: vec![Stmt::Region(block)] };
         }
-        self.check_classes(&block);
+        self.check_assignments(&block);
+        self.cur.body.block = block;
+        ir::fold::fold(&mut self.cur.body);
+        let b = &mut self.cur;
+        ir::demote::demote(
+            &mut b.body,
+            &mut self.vars,
+            self.kind,
+            &b.candidates,
+            &b.derived,
+            &b.declared_at,
+        );
+        let block = std::mem::take(&mut self.cur.body.block);
+        self.check_uniform_args(&block);
         let mut b = std::mem::take(&mut self.cur);
         b.body.block = block;
-        ir::fold::fold(&mut b.body);
-        ir::demote::demote(&mut b.body, &mut self.vars, self.kind, &b.candidates, &b.derived);
         b.body
     }
 

@@ -33,6 +33,10 @@ impl Problem {
         }
     }
 
+    pub fn warning(span: Span, message: String) -> Problem {
+        Problem { severity: Severity::Warning, ..Problem::error(span, message) }
+    }
+
     pub fn label(mut self, text: impl Into<String>) -> Problem {
         self.label = text.into();
         self
@@ -83,5 +87,10 @@ impl<'a, 'd> Reporter<'a, 'd> {
             d = d.with_note(n);
         }
         self.diags.push(d);
+    }
+
+    /// Errors reported so far (by every stage).
+    pub fn error_count(&self) -> usize {
+        self.diags.error_count()
     }
 }

@@ -72,6 +72,7 @@ impl Lowerer<'_, '_> {
         let var = self.prog.var(init.var);
         let class = classes::local_class(var.class);
         let v = self.new_var(var.name.clone(), var.ty, class, VarRole::Local);
+        self.cur.declared_at.insert(v, self.cur.body.exprs.len() as u32);
         if var.class.is_none() {
             self.cur.candidates.insert(v);
         }
