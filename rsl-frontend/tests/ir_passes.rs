@@ -301,7 +301,7 @@ fn run_demote(b: &mut Irb, cands: &[VarId], derived: &[(VarId, Vec<ExprId>)]) ->
     let cands: HashSet<VarId> = cands.iter().copied().collect();
     let derived: HashMap<VarId, Vec<ExprId>> = derived.iter().cloned().collect();
     let mut vars = std::mem::take(&mut b.unit.vars);
-    let out = demote::demote(b.body(), &mut vars, None, &cands, &derived);
+    let out = demote::demote(b.body(), &mut vars, None, &cands, &derived, &HashMap::new());
     b.unit.vars = vars;
     out
 }
@@ -450,9 +450,9 @@ fn masks(b: &Irb) -> Vec<(String, Option<CauseKind>)> {
     let body = b.unit.main.as_ref().unwrap();
     let mut out = Vec::new();
     let class_of = |e: ExprId| body.expr(e).class;
-    mask::walk(&body.block, &class_of, &mut |s, cause| {
+    mask::walk(&body.block, &class_of, &mut |s, m| {
         if let Stmt::Assign { place: Place::Var(v), .. } = s {
-            out.push((b.unit.vars[v.0 as usize].name.clone(), cause.map(|c| c.kind)));
+            out.push((b.unit.vars[v.0 as usize].name.clone(), m.any().map(|c| c.kind)));
         }
     });
     out
@@ -505,7 +505,7 @@ fn varying_escapes_mask_what_follows() {
         got,
         vec![
             ("a".into(), None),
-            ("b".into(), Some(Condition)),
+            ("b".into(), Some(Escape)),
             ("c".into(), None),
             ("d".into(), Some(Lighting)),
             ("e".into(), None),
@@ -544,8 +544,8 @@ fn a_varying_break_masks_the_whole_loop_but_not_what_follows() {
     assert_eq!(
         got,
         vec![
-            ("a".into(), Some(CauseKind::Condition)),
-            ("step".into(), Some(CauseKind::Condition)),
+            ("a".into(), Some(CauseKind::Escape)),
+            ("step".into(), Some(CauseKind::Escape)),
             ("c".into(), None),
         ]
     );
@@ -577,7 +577,7 @@ surface t
     h: varying float = mul(s, k)
     Ci: varying color = color(h)
     if varying gt(s, 0) {
-      k#1: uniform float = 1
+      k#1: varying float = uniform 1
     }
   }
 ";

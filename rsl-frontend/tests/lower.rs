@@ -1,0 +1,331 @@
+//! Lowering from source: every storage-class error with its exact message and place, the
+//! notes of errors inside inlined functions, and what the classes of a lowered program are.
+
+#[path = "support/pipeline.rs"]
+mod pipeline;
+
+use pipeline::lower_text;
+use rsl_frontend::diag::{Diagnostic, RenderStyle, render};
+use rsl_frontend::ir::{self, Stmt, VarRole};
+use rsl_frontend::sema::types::Class;
+
+/// The errors of lowering `src` (as `t.sl`), one short line each.
+fn errors(src: &str) -> Vec<String> {
+    let out = lower_text("t.sl", src);
+    assert!(out.module.is_some(), "failed before lowering:\n{}", out.short());
+    out.errors().lines().map(str::to_string).collect()
+}
+
+fn error_diags(src: &str) -> (pipeline::Lowered, Vec<Diagnostic>) {
+    let out = lower_text("t.sl", src);
+    assert!(out.module.is_some(), "failed before lowering:\n{}", out.short());
+    let d = out.diags.iter().filter(|d| d.is_error()).cloned().collect();
+    (out, d)
+}
+
+fn assert_clean(src: &str) -> ir::Module {
+    let out = lower_text("t.sl", src);
+    out.module().clone()
+}
+
+// ---------------------------------------------------------------------- the class errors
+
+#[test]
+fn a_varying_value_for_a_uniform_variable() {
+    let src = "surface t()\n{\n    uniform float x = 0;\n    x = u * 2;\n    Ci = x;\n}\n";
+    assert_eq!(
+        errors(src),
+        [
+            "t.sl:4:9: error: cannot assign a varying value to uniform variable `x`; declare `x` varying"
+        ]
+    );
+    // In the declaration itself, at the initializer.
+    let src = "surface t()\n{\n    uniform float y = s;\n    Ci = y;\n}\n";
+    assert_eq!(
+        errors(src),
+        [
+            "t.sl:3:23: error: cannot assign a varying value to uniform variable `y`; declare `y` varying"
+        ]
+    );
+}
+
+#[test]
+fn a_uniform_variable_under_a_varying_if_loop_or_select() {
+    let src = "surface t()\n{\n    uniform float n = 0;\n    if (u > 0.5)\n        n = 1;\n    Ci = n;\n}\n";
+    let (out, d) = error_diags(src);
+    assert_eq!(
+        out.errors(),
+        "t.sl:5:9: error: assignment to uniform `n` depends on a varying condition\n"
+    );
+    let rich = render(&out.files, &d[0], RenderStyle::Rich);
+    assert!(rich.contains("this condition is varying"), "{rich}");
+    assert!(rich.contains("declare `n` varying"), "{rich}");
+
+    let src = "surface t()\n{\n    uniform float i = 0;\n    float x = u;\n    while (x < 1) {\n        x += 0.1;\n        i += 1;\n    }\n    Ci = i;\n}\n";
+    assert_eq!(
+        errors(src),
+        ["t.sl:7:9: error: assignment to uniform `i` depends on a varying condition"]
+    );
+
+    let src = "surface t()\n{\n    uniform float k = 0;\n    float x = (v > 0.5) ? (k = 1) : 2;\n    Ci = x + k;\n}\n";
+    assert_eq!(
+        errors(src),
+        ["t.sl:4:28: error: assignment to uniform `k` depends on a varying condition"]
+    );
+}
+
+#[test]
+fn a_uniform_variable_after_a_varying_break_is_warned_about() {
+    // After some points left the loop, the counter runs on for the others: defined (the
+    // points that left see its last value), but worth a warning.
+    let src = "surface t()\n{\n    uniform float i;\n    for (i = 0; i < 8; i += 1) {\n        if (float noise(P * i) > 0.5)\n            break;\n    }\n    Ci = i;\n}\n";
+    let out = lower_text("t.sl", src);
+    assert_eq!(
+        out.short(),
+        "t.sl:4:24: warning: uniform `i` is assigned after some points left early under a \
+         varying condition; those points see the value it has when the last point leaves\n"
+    );
+    assert!(out.module.is_some() && !out.diags.has_errors());
+    // Declared varying, each point keeps the value it left with: no warning.
+    let quiet = src.replace("uniform float i;", "varying float i;");
+    assert_eq!(lower_text("t.sl", &quiet).short(), "");
+}
+
+#[test]
+fn a_uniform_variable_in_a_lighting_body() {
+    let src = "surface t()\n{\n    uniform float lights = 0;\n    illuminance(P) {\n        lights += 1;\n    }\n    Ci = lights;\n}\n";
+    let (out, d) = error_diags(src);
+    assert_eq!(
+        out.errors(),
+        "t.sl:5:9: error: assignment to uniform `lights` depends on a varying condition\n"
+    );
+    let rich = render(&out.files, &d[0], RenderStyle::Rich);
+    assert!(rich.contains("always varying"), "{rich}");
+
+    let src = "light t(float intensity = 1)\n{\n    uniform float hits = 0;\n    illuminate(point \"shader\" (0, 0, 0)) {\n        hits = 1;\n        Cl = intensity;\n    }\n    solar() {\n        hits = 2;\n        Cl = 1;\n    }\n}\n";
+    assert_eq!(
+        errors(src),
+        [
+            "t.sl:5:9: error: assignment to uniform `hits` depends on a varying condition",
+            "t.sl:9:9: error: assignment to uniform `hits` depends on a varying condition",
+        ]
+    );
+}
+
+#[test]
+fn the_seeds_uniform_parameter_example() {
+    // In the seed's words: `sqr(t)` inlines uniform, `sqr(u)` varying, and a varying argument
+    // for the uniform parameter does not compile.
+    let src = "\
+float square(float a) { return a * a; }
+float square_uniform(uniform float a) { return a * a; }
+
+surface seed_classes(float level = 0.5)
+{
+    Ci = square(level);
+    Ci += square(u);
+    Ci += square_uniform(v);
+}
+";
+    let (out, d) = error_diags(src);
+    assert_eq!(
+        out.errors(),
+        "t.sl:8:26: error: varying argument `v` passed to the uniform parameter `a` of `square_uniform`\n"
+    );
+    let rich = render(&out.files, &d[0], RenderStyle::Rich);
+    assert!(rich.contains("the parameter is declared uniform here"), "{rich}");
+    // The two other calls are fine: the first inlined uniform, the second varying.
+    let src = src.replace("    Ci += square_uniform(v);\n", "");
+    let module = assert_clean(&src);
+    let unit = &module.units[0];
+    let copies: Vec<Class> =
+        unit.vars.iter().filter(|v| v.name == "$square").map(|v| v.class).collect();
+    assert_eq!(copies, [Class::Uniform, Class::Varying]);
+}
+
+#[test]
+fn arguments_that_must_be_uniform() {
+    let src = "surface t()\n{\n    float n = float pnoise(P, P);\n    Ci = n;\n}\n";
+    assert_eq!(
+        errors(src),
+        ["t.sl:3:31: error: argument `pperiod` of `pnoise` must be uniform, but `P` is varying"]
+    );
+    // A space name held by a local that is varying by default but only ever holds one value
+    // is fine; one that differs per point is not.
+    let ok =
+        "surface t()\n{\n    string space = \"world\";\n    Ci = xcomp(transform(space, P));\n}\n";
+    assert_clean(ok);
+    let src = "surface t()\n{\n    string space = (u > 0.5) ? \"world\" : \"object\";\n    Ci = xcomp(transform(space, P));\n}\n";
+    assert_eq!(
+        errors(src),
+        ["t.sl:4:26: error: argument `to` of `transform` must be uniform, but `space` is varying"]
+    );
+    // Categories and message-passing names.
+    let src = "surface t()\n{\n    string cat = (u > 0.5) ? \"a\" : \"b\";\n    illuminance(cat, P) {\n        Ci += Cl;\n    }\n}\n";
+    assert_eq!(
+        errors(src),
+        ["t.sl:4:17: error: the category of illuminance must be uniform, but `cat` is varying"]
+    );
+    let src = "surface t()\n{\n    string name = (u > 0.5) ? \"Kd\" : \"Ks\";\n    float k = 0;\n    surface(name, k);\n    Ci = k;\n}\n";
+    assert_eq!(
+        errors(src),
+        ["t.sl:5:13: error: argument `name` of `surface` must be uniform, but `name` is varying"]
+    );
+}
+
+#[test]
+fn a_builtin_writing_a_varying_value_into_a_uniform_variable() {
+    let src = "surface t()\n{\n    uniform float kr, kt;\n    fresnel(I, N, 1.5, kr, kt);\n    Ci = kr;\n}\n";
+    assert_eq!(
+        errors(src),
+        [
+            "t.sl:4:5: error: cannot assign a varying value to uniform variable `kr`; declare `kr` varying",
+            "t.sl:4:5: error: cannot assign a varying value to uniform variable `kt`; declare `kt` varying",
+        ]
+    );
+}
+
+#[test]
+fn a_varying_default_for_a_shader_parameter() {
+    let src = "surface t(float x = u;)\n{\n    Ci = x;\n}\n";
+    assert_eq!(
+        errors(src),
+        [
+            "t.sl:1:21: error: the default of shader parameter `x` must be uniform, but `u` is varying"
+        ]
+    );
+}
+
+// ---------------------------------------------------------------------- inside functions
+
+#[test]
+fn an_error_inside_a_function_names_the_call_and_is_reported_once() {
+    let src = "\
+float keep(float x) { uniform float k = x; return k; }
+
+surface t()
+{
+    Ci = keep(u) + keep(v) + keep(1);
+}
+";
+    let (out, d) = error_diags(src);
+    assert_eq!(
+        out.errors(),
+        "t.sl:1:41: error: cannot assign a varying value to uniform variable `k`; declare `k` varying\n"
+    );
+    assert_eq!(d.len(), 1, "one error for the place, not one per call");
+    let rich = render(&out.files, &d[0], RenderStyle::Rich);
+    assert!(rich.contains("in this call of `keep`"), "{rich}");
+    // The label points at the first call that instantiates the error: keep(u).
+    let call = src.find("keep(u)").unwrap() as u32;
+    assert_eq!(d[0].labels.iter().map(|l| l.span.lo).collect::<Vec<_>>(), [call]);
+    assert!(rich.contains("`keep` is inlined at each call"), "{rich}");
+}
+
+#[test]
+fn an_output_parameter_is_the_callers_variable() {
+    let src = "\
+void setv(output float y) { y = u; }
+
+surface t()
+{
+    uniform float k = 0;
+    setv(k);
+    Ci = k;
+}
+";
+    let (out, d) = error_diags(src);
+    assert_eq!(
+        out.errors(),
+        "t.sl:1:33: error: cannot assign a varying value to uniform variable `k`; declare `k` varying\n"
+    );
+    let rich = render(&out.files, &d[0], RenderStyle::Rich);
+    assert!(rich.contains("in this call of `setv`"), "{rich}");
+}
+
+// ---------------------------------------------------------------------- lowered structure
+
+fn main_of(module: &ir::Module) -> &ir::Body {
+    module.units[0].main.as_ref().expect("a shader body")
+}
+
+#[test]
+fn aliasing_output_parameters_write_the_same_variable() {
+    // bump(z, z): the output `a` and the input `b` are both `z` (RSL passes by reference),
+    // so a = a + b doubles z; twice(z, z) writes z twice, the second write wins.
+    let src = "\
+void bump(output float a; float b) { a = a + b; }
+void both(output float p; output float q) { p = 1; q = 2; }
+
+surface t()
+{
+    uniform float z = 3;
+    bump(z, z);
+    both(z, z);
+    Ci = z;
+}
+";
+    let module = assert_clean(src);
+    let unit = &module.units[0];
+    let z = unit.vars.iter().position(|v| v.name == "z").expect("z") as u32;
+    let body = main_of(&module);
+    let mut targets = Vec::new();
+    ir::visit::for_each_stmt(&body.block, &mut |s| {
+        if let Stmt::Assign { place: ir::Place::Var(v), .. } = s {
+            targets.push(unit.vars[v.0 as usize].name.clone());
+        }
+    });
+    // z = 3; z = z + z (bump); z = 1; z = 2 (both); Ci = z. No copies of the parameters.
+    assert_eq!(targets, ["z", "z", "z", "z", "Ci"]);
+    assert!(unit.vars.iter().all(|v| v.name != "a" && v.name != "b" && v.name != "p"));
+    let _ = z;
+}
+
+#[test]
+fn every_lowered_unit_validates_and_globals_know_they_are_written() {
+    let src = "surface t()\n{\n    Ci = Cs * 0.5;\n    Oi = Os;\n}\n";
+    let module = assert_clean(src);
+    ir::validate::validate_module(&module).expect("valid");
+    let unit = &module.units[0];
+    let role = |name: &str| unit.vars.iter().find(|v| v.name == name).map(|v| v.role);
+    assert_eq!(role("Ci"), Some(VarRole::Global { written: true }));
+    assert_eq!(role("Cs"), Some(VarRole::Global { written: false }));
+}
+
+#[test]
+fn barriers_come_from_the_table() {
+    let src = "surface t()\n{\n    float h = s * 2;\n    Ci = Du(h) + sin(h);\n}\n";
+    let module = assert_clean(src);
+    let body = main_of(&module);
+    let calls: Vec<(&str, bool)> = body
+        .exprs
+        .iter()
+        .filter_map(|e| match &e.kind {
+            ir::ExprKind::Builtin { builtin, barrier, .. } => Some((builtin.name, *barrier)),
+            _ => None,
+        })
+        .collect();
+    assert_eq!(calls, [("Du", true), ("sin", false)]);
+}
+
+#[test]
+fn recursion_through_inlining_is_reported_not_followed() {
+    // The checker rejects recursion; if any reaches lowering, the depth guard stops it. Here
+    // a deep but finite chain of calls is fine.
+    let mut src = String::from("float f0(float x) { return x + 1; }\n");
+    for i in 1..20 {
+        src.push_str(&format!("float f{i}(float x) {{ return f{}(x) * 2; }}\n", i - 1));
+    }
+    src.push_str("surface t()\n{\n    Ci = f19(u);\n}\n");
+    let module = assert_clean(&src);
+    let regions = {
+        let mut n = 0;
+        ir::visit::for_each_stmt(&main_of(&module).block, &mut |s| {
+            if matches!(s, Stmt::Region(_)) {
+                n += 1;
+            }
+        });
+        n
+    };
+    assert_eq!(regions, 20);
+}
