@@ -88,11 +88,17 @@ pub(crate) struct Lowerer<'a, 'd> {
     pub in_illuminance: u32,
     /// The return type of the method being lowered (`None` outside methods).
     pub method_ret: Option<Type>,
+    /// Inlining stopped at a limit (reported once).
+    pub gave_up: bool,
 }
 
 /// How deep inlined calls may nest before lowering gives up (the checker rejects recursion;
 /// this guards the stack against anything it missed).
 pub(crate) const MAX_INLINE_DEPTH: usize = 64;
+
+/// How many inlined calls one unit may have: functions that call others several times each
+/// multiply, and a chain of them could otherwise make an enormous shader.
+pub(crate) const MAX_INSTANCES: usize = 20_000;
 
 impl<'a, 'd> Lowerer<'a, 'd> {
     pub fn new(prog: &'a Program, report: Reporter<'a, 'd>, kind: Option<ShaderKind>) -> Self {
@@ -108,6 +114,7 @@ impl<'a, 'd> Lowerer<'a, 'd> {
             light_vars: None,
             in_illuminance: 0,
             method_ret: None,
+            gave_up: false,
         }
     }
 

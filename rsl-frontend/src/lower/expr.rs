@@ -4,16 +4,15 @@
 
 use std::collections::HashSet;
 
-use super::builder::{Binding, Index, Lowerer};
+use super::builder::{Binding, Lowerer};
 use super::messages;
 use super::report::Problem;
 use crate::ir::builtin as bi;
-use crate::ir::{self, Arg, BinaryOp, Const, ExprId, ExprKind, Place, Stmt, UnaryOp, VarRole};
-use crate::sema::operators;
+use crate::ir::{self, BinaryOp, Const, ExprId, ExprKind, Place, Stmt, UnaryOp, VarRole};
 use crate::sema::typed_ast::{self as t, ExprKind as K};
 use crate::sema::types::{ArrayLen, Class, Type};
 use crate::source::Span;
-use crate::syntax::ast::{self, AssignOp};
+use crate::syntax::ast;
 
 /// What the context of an expression asks of it.
 #[derive(Clone, Copy, Debug, Default)]
@@ -59,24 +58,6 @@ pub(crate) fn binary_op(op: ast::BinaryOp) -> BinaryOp {
         ast::BinaryOp::And => BinaryOp::And,
         ast::BinaryOp::Or => BinaryOp::Or,
     }
-}
-
-fn assign_op(op: AssignOp) -> Option<ast::BinaryOp> {
-    match op {
-        AssignOp::Assign => None,
-        AssignOp::Add => Some(ast::BinaryOp::Add),
-        AssignOp::Sub => Some(ast::BinaryOp::Sub),
-        AssignOp::Mul => Some(ast::BinaryOp::Mul),
-        AssignOp::Div => Some(ast::BinaryOp::Div),
-    }
-}
-
-/// An assignment target after lowering.
-#[derive(Clone, Copy, Debug)]
-pub(crate) enum Target {
-    Var(ir::VarId),
-    /// An element; the index is a variable or a constant, so it can be read more than once.
-    Element(ir::VarId, Index),
 }
 
 impl Lowerer<'_, '_> {
@@ -475,7 +456,7 @@ impl Lowerer<'_, '_> {
     }
 
     /// The array variable `base` names; any other array value is saved in a temporary.
-    fn array_var(&mut self, base: &t::Expr) -> ir::VarId {
+    pub fn array_var(&mut self, base: &t::Expr) -> ir::VarId {
         if let K::Var(id) = &base.kind {
             if let Binding::Var(v) = self.binding(*id, base.span) {
                 return v;
@@ -486,202 +467,5 @@ impl Lowerer<'_, '_> {
         let tmp = self.new_temp("array", ty, vec![id]);
         self.assign(Place::Var(tmp), id, base.span);
         tmp
-    }
-
-    // ------------------------------------------------------------------ assignments
-
-    /// Lowers `target op= value` as statements; returns the target, for a read of the new
-    /// value when the assignment is used as an expression.
-    pub fn lower_assign(
-        &mut self,
-        op: AssignOp,
-        target: &t::Expr,
-        value: &t::Expr,
-        span: Span,
-    ) -> Target {
-        let tgt = self.target(target);
-        let want = Want { class: Some(self.target_class(tgt)), ty: Some(target.ty) };
-        let mut v = if op == AssignOp::Assign {
-            self.value_root(value, want)
-        } else {
-            self.value(value, want)
-        };
-        if let Some(bop) = assign_op(op) {
-            // The old value is read after the right side ran (it may change the target).
-            let old = self.read_target(tgt, target.span);
-            let tty = self.var_ty(tgt);
-            let result = operators::binary(bop, tty, self.ty(v)).map(|b| b.result).unwrap_or(tty);
-            let class = self.join(&[old, v]);
-            v = self.push(ExprKind::Binary(binary_op(bop), old, v), result, class, span);
-            if result != tty {
-                v = self.push(ExprKind::Convert(v), tty, class, span);
-            }
-        }
-        let place = self.target_place(tgt, target.span);
-        self.assign(place, v, target.span);
-        tgt
-    }
-
-    /// The place an assignment target names (indices evaluated once, into a variable).
-    pub fn target(&mut self, target: &t::Expr) -> Target {
-        match &target.kind {
-            K::Var(id) => match self.binding(*id, target.span) {
-                Binding::Var(v) => Target::Var(v),
-                Binding::Element(v, i) => Target::Element(v, i),
-            },
-            K::Index { base, index } => {
-                let idx = self.value(index, Want::default());
-                let idx = self.index_of(idx);
-                let var = self.array_var(base);
-                Target::Element(var, idx)
-            }
-            K::Convert(inner) => self.target(inner),
-            _ => {
-                self.problem(Problem::error(target.span, messages::not_a_place().to_string()));
-                let v = self.new_temp("lost", concrete(target.ty, Want::default()), vec![]);
-                Target::Var(v)
-            }
-        }
-    }
-
-    /// An index as a constant or a variable holding it.
-    pub fn index_of(&mut self, idx: ExprId) -> Index {
-        match self.expr(idx).kind {
-            ExprKind::Const(Const::Float(f)) => Index::Const(f),
-            _ => {
-                let span = self.span(idx);
-                let tmp = self.new_temp("idx", Type::FLOAT, vec![idx]);
-                self.assign(Place::Var(tmp), idx, span);
-                Index::Var(tmp)
-            }
-        }
-    }
-
-    pub fn target_class(&self, t: Target) -> Class {
-        match t {
-            Target::Var(v) | Target::Element(v, _) => self.var(v).class,
-        }
-    }
-
-    fn var_ty(&self, t: Target) -> Type {
-        match t {
-            Target::Var(v) => self.var(v).ty,
-            Target::Element(v, _) => self.var(v).ty.element().map_or(Type::FLOAT, Type::Base),
-        }
-    }
-
-    pub fn read_target(&mut self, t: Target, span: Span) -> ExprId {
-        match t {
-            Target::Var(v) => self.read_binding(Binding::Var(v), span),
-            Target::Element(v, i) => self.read_binding(Binding::Element(v, i), span),
-        }
-    }
-
-    pub fn target_place(&mut self, t: Target, span: Span) -> Place {
-        match t {
-            Target::Var(v) => Place::Var(v),
-            Target::Element(v, i) => Place::Element(v, self.read_index(i, span)),
-        }
-    }
-
-    // ------------------------------------------------------------------ calls
-
-    fn builtin(
-        &mut self,
-        builtin: ir::BuiltinRef,
-        args: &[t::Expr],
-        ty: Type,
-        want: Want,
-        span: Span,
-        root: bool,
-    ) -> ExprId {
-        let Some(entry) = bi::entry(builtin) else {
-            self.problem(Problem::error(
-                span,
-                messages::internal(&format!("no builtin signature {builtin:?}")),
-            ));
-            return self.konst(Const::Float(0.0), concrete(ty, want), span);
-        };
-        let kinds = bi::arg_kinds(entry, args.len());
-        let mut out_args: Vec<Arg> = Vec::with_capacity(args.len());
-        for (k, a) in args.iter().enumerate() {
-            if bi::is_output(entry, kinds[k]) {
-                let tgt = self.target(a);
-                let place = self.target_place(tgt, a.span);
-                out_args.push(Arg::Out(place));
-                continue;
-            }
-            let before = self.mark();
-            let id = self.value(a, Want::default());
-            let mut earlier: Vec<ExprId> = out_args
-                .iter()
-                .filter_map(|x| if let Arg::Value(v) = x { Some(*v) } else { None })
-                .collect();
-            self.protect(&mut earlier, before);
-            let mut saved = earlier.into_iter();
-            for x in out_args.iter_mut() {
-                if let Arg::Value(v) = x {
-                    *v = saved.next().unwrap_or(*v);
-                }
-            }
-            out_args.push(Arg::Value(id));
-        }
-        let values: Vec<ExprId> = out_args
-            .iter()
-            .filter_map(|x| if let Arg::Value(v) = x { Some(*v) } else { None })
-            .collect();
-        let class = bi::result_class(entry, values.iter().map(|v| self.class(*v)), self.kind)
-            .unwrap_or(want.class.unwrap_or(Class::Varying));
-        let has_out = out_args.iter().any(|a| matches!(a, Arg::Out(_)));
-        let barrier = entry.props.derivatives;
-        let kind = ExprKind::Builtin { builtin, args: out_args, barrier };
-        let id = self.push(kind, ty, class, span);
-        if has_out && !root && !ty.is_void() { self.spill(id, "call") } else { id }
-    }
-
-    /// Arguments of a co-shader method call: variables and elements are passed as places
-    /// (the method may write them: its signature is known only at run time), others as
-    /// values.
-    pub fn method_args(&mut self, args: &[t::Expr]) -> Vec<Arg> {
-        let mut out = Vec::with_capacity(args.len());
-        for a in args {
-            match &a.kind {
-                K::Var(_) | K::Index { .. } => {
-                    let tgt = self.target(a);
-                    out.push(Arg::Out(self.target_place(tgt, a.span)));
-                }
-                _ => out.push(Arg::Value(self.value(a, Want::default()))),
-            }
-        }
-        out
-    }
-
-    /// Reports a problem found in the code being lowered (with the chain of inlined calls).
-    pub fn problem(&mut self, p: Problem) {
-        let calls = self.calls(self.instance());
-        self.report.report(p, &calls);
-    }
-
-    /// The chain of inlined calls of an instance, innermost first.
-    pub fn calls(&self, mut inst: Option<u32>) -> Vec<(String, Span)> {
-        let mut out = Vec::new();
-        while let Some(i) = inst {
-            let ins = &self.instances[i as usize];
-            out.push((self.func(ins.func).name.clone(), ins.call));
-            inst = ins.parent;
-        }
-        out
-    }
-
-    /// The source name of the variable an expression reads, for messages.
-    pub fn name_of(&self, id: ExprId) -> Option<String> {
-        match &self.expr(id).kind {
-            ExprKind::Var(v) | ExprKind::Element(v, _) => {
-                let name = &self.var(*v).name;
-                (!name.starts_with('$')).then(|| name.clone())
-            }
-            ExprKind::Convert(inner) => self.name_of(*inner),
-            _ => None,
-        }
     }
 }

@@ -13,8 +13,9 @@
 //!   when some points return early under varying control.
 //! - `extern` names bind to the caller's variables of that name.
 
-use super::builder::{Binding, Frame, Instance, Lowerer, MAX_INLINE_DEPTH};
-use super::expr::{Target, Want};
+use super::assign::Target;
+use super::builder::{Binding, Frame, Instance, Lowerer, MAX_INLINE_DEPTH, MAX_INSTANCES};
+use super::expr::Want;
 use super::messages;
 use super::report::Problem;
 use crate::ir::{self, Arg, ExprId, ExprKind, Place, Stmt, VarRole};
@@ -29,11 +30,18 @@ impl Lowerer<'_, '_> {
         if f.method.is_some() {
             return self.call_own_method(f, args, span);
         }
-        if self.depth() >= MAX_INLINE_DEPTH {
-            self.problem(Problem::error(
-                span,
-                messages::inline_too_deep(&f.name, MAX_INLINE_DEPTH),
-            ));
+        let too_many = self.instances.len() >= MAX_INSTANCES;
+        if self.depth() >= MAX_INLINE_DEPTH || too_many {
+            let message = if too_many {
+                messages::too_many_calls(MAX_INSTANCES)
+            } else {
+                messages::inline_too_deep(&f.name, MAX_INLINE_DEPTH)
+            };
+            // Once is enough: the unit is not compiled further anyway.
+            if !self.gave_up {
+                self.problem(Problem::error(span, message));
+            }
+            self.gave_up = true;
             return (!f.ret.is_void()).then(|| {
                 let v = self.new_temp("lost", f.ret, vec![]);
                 self.read_var(v, span)

@@ -2,8 +2,9 @@
 //! into values sent to each light and variables read back from it, and L, Cl, Ol bound to
 //! variables), illuminate, solar and gather.
 
+use super::assign::Target;
 use super::builder::Lowerer;
-use super::expr::{Target, Want};
+use super::expr::Want;
 use super::messages;
 use super::report::Problem;
 use crate::ir::{self, ExprId, Stmt};

@@ -132,6 +132,13 @@ pub(crate) fn inline_too_deep(func: &str, depth: usize) -> String {
     format!("calls of `{func}` nest more than {depth} deep (recursive functions cannot be inlined)")
 }
 
+pub(crate) fn too_many_calls(limit: usize) -> String {
+    format!(
+        "inlining this shader's function calls would make more than {limit} copies of \
+         function bodies; call the functions fewer times (each call is a copy)"
+    )
+}
+
 pub(crate) fn extern_not_visible(name: &str, func: &str) -> String {
     format!("`extern {name}` in `{func}` names a variable that is not visible at this call")
 }

@@ -1,0 +1,114 @@
+//! Lowering builtin and co-shader method calls: arguments in order (earlier ones saved
+//! when a later one changes what they read), output arguments as places, the result's class
+//! from the table, and calls with outputs hoisted into statements of their own.
+
+use super::builder::Lowerer;
+use super::expr::{Want, concrete};
+use super::messages;
+use super::report::Problem;
+use crate::ir::builtin as bi;
+use crate::ir::{self, Arg, Const, ExprId, ExprKind};
+use crate::sema::typed_ast::{self as t, ExprKind as K};
+use crate::sema::types::{Class, Type};
+use crate::source::Span;
+
+impl Lowerer<'_, '_> {
+    pub fn builtin(
+        &mut self,
+        builtin: ir::BuiltinRef,
+        args: &[t::Expr],
+        ty: Type,
+        want: Want,
+        span: Span,
+        root: bool,
+    ) -> ExprId {
+        let Some(entry) = bi::entry(builtin) else {
+            self.problem(Problem::error(
+                span,
+                messages::internal(&format!("no builtin signature {builtin:?}")),
+            ));
+            return self.konst(Const::Float(0.0), concrete(ty, want), span);
+        };
+        let kinds = bi::arg_kinds(entry, args.len());
+        let mut out_args: Vec<Arg> = Vec::with_capacity(args.len());
+        for (k, a) in args.iter().enumerate() {
+            if bi::is_output(entry, kinds[k]) {
+                let tgt = self.target(a);
+                let place = self.target_place(tgt, a.span);
+                out_args.push(Arg::Out(place));
+                continue;
+            }
+            let before = self.mark();
+            let id = self.value(a, Want::default());
+            let mut earlier: Vec<ExprId> = out_args
+                .iter()
+                .filter_map(|x| if let Arg::Value(v) = x { Some(*v) } else { None })
+                .collect();
+            self.protect(&mut earlier, before);
+            let mut saved = earlier.into_iter();
+            for x in out_args.iter_mut() {
+                if let Arg::Value(v) = x {
+                    *v = saved.next().unwrap_or(*v);
+                }
+            }
+            out_args.push(Arg::Value(id));
+        }
+        let values: Vec<ExprId> = out_args
+            .iter()
+            .filter_map(|x| if let Arg::Value(v) = x { Some(*v) } else { None })
+            .collect();
+        let class = bi::result_class(entry, values.iter().map(|v| self.class(*v)), self.kind)
+            .unwrap_or(want.class.unwrap_or(Class::Varying));
+        let has_out = out_args.iter().any(|a| matches!(a, Arg::Out(_)));
+        let barrier = entry.props.derivatives;
+        let kind = ExprKind::Builtin { builtin, args: out_args, barrier };
+        let id = self.push(kind, ty, class, span);
+        if has_out && !root && !ty.is_void() { self.spill(id, "call") } else { id }
+    }
+
+    /// Arguments of a co-shader method call: variables and elements are passed as places
+    /// (the method may write them: its signature is known only at run time), others as
+    /// values.
+    pub fn method_args(&mut self, args: &[t::Expr]) -> Vec<Arg> {
+        let mut out = Vec::with_capacity(args.len());
+        for a in args {
+            match &a.kind {
+                K::Var(_) | K::Index { .. } => {
+                    let tgt = self.target(a);
+                    out.push(Arg::Out(self.target_place(tgt, a.span)));
+                }
+                _ => out.push(Arg::Value(self.value(a, Want::default()))),
+            }
+        }
+        out
+    }
+
+    /// Reports a problem found in the code being lowered (with the chain of inlined calls).
+    pub fn problem(&mut self, p: Problem) {
+        let calls = self.calls(self.instance());
+        self.report.report(p, &calls);
+    }
+
+    /// The chain of inlined calls of an instance, innermost first.
+    pub fn calls(&self, mut inst: Option<u32>) -> Vec<(String, Span)> {
+        let mut out = Vec::new();
+        while let Some(i) = inst {
+            let ins = &self.instances[i as usize];
+            out.push((self.func(ins.func).name.clone(), ins.call));
+            inst = ins.parent;
+        }
+        out
+    }
+
+    /// The source name of the variable an expression reads, for messages.
+    pub fn name_of(&self, id: ExprId) -> Option<String> {
+        match &self.expr(id).kind {
+            ExprKind::Var(v) | ExprKind::Element(v, _) => {
+                let name = &self.var(*v).name;
+                (!name.starts_with('$')).then(|| name.clone())
+            }
+            ExprKind::Convert(inner) => self.name_of(*inner),
+            _ => None,
+        }
+    }
+}
