@@ -329,3 +329,16 @@ fn recursion_through_inlining_is_reported_not_followed() {
     };
     assert_eq!(regions, 20);
 }
+
+#[test]
+fn calls_that_multiply_stop_at_a_limit() {
+    // f_k calls f_(k-1) twice: 2^30 copies if nothing stopped it.
+    let mut src = String::from("float f0(float x) { return x + 1; }\n");
+    for i in 1..=30 {
+        src.push_str(&format!("float f{i}(float x) {{ return f{0}(x) + f{0}(x); }}\n", i - 1));
+    }
+    src.push_str("surface t()\n{\n    Ci = f30(u);\n}\n");
+    let errs = errors(&src);
+    assert_eq!(errs.len(), 1, "{errs:?}");
+    assert!(errs[0].contains("more than 20000 copies of function bodies"), "{errs:?}");
+}
