@@ -91,7 +91,11 @@ impl Lowerer<'_, '_> {
             K::ArrayInit(items) => self.array_value(items, ty, want, span),
             K::Convert(inner) => {
                 let id = self.value_at(inner, want.with_ty(ty), root);
-                if self.ty(id) == ty {
+                // Same type, or an array to an array slot of any length: nothing to do (the
+                // array keeps its own type; lengths are checked where they matter).
+                let same = self.ty(id) == ty
+                    || matches!((self.ty(id), ty), (Type::Array(a, _), Type::Array(b, _)) if a == b);
+                if same {
                     id
                 } else {
                     let class = self.class(id);
