@@ -6,9 +6,10 @@ use std::io;
 use std::path::{Path, PathBuf};
 
 use crate::diag::Diagnostics;
+use crate::ir;
 use crate::preprocess::{self, Expanded, FileLoader};
 use crate::sema::typed_ast::Program;
-use crate::source::{FileId, SourceFiles};
+use crate::source::{FileId, SourceFiles, SourceMap};
 use crate::syntax::{self, ast};
 
 /// Everything known about one file after preprocessing and parsing.
@@ -139,6 +140,61 @@ pub fn check_text(
     loader: &mut dyn FileLoader,
 ) -> Checked {
     check_parsed(parse_text(name, text, opts, loader))
+}
+
+/// Everything known about one file after lowering: what the back end needs.
+#[derive(Debug)]
+pub struct Lowered {
+    pub files: SourceFiles,
+    pub main: FileId,
+    /// The map from the expanded text back to the files, for diagnostics of later stages.
+    pub map: SourceMap,
+    /// Every file read, the main file first (for `cargo:rerun-if-changed`).
+    pub files_read: Vec<PathBuf>,
+    /// The diagnostics of every stage.
+    pub diags: Diagnostics,
+    /// `None` when a stage before lowering reported an error. When lowering itself reported
+    /// one (a storage-class error), the module is there but must not be compiled further.
+    pub module: Option<ir::Module>,
+}
+
+impl Lowered {
+    pub fn has_errors(&self) -> bool {
+        self.diags.has_errors()
+    }
+}
+
+/// Lowers a checked file to IR, unless an earlier stage reported an error.
+pub fn lower_checked(checked: Checked) -> Lowered {
+    let Checked { mut parsed, program } = checked;
+    let module = program.map(|p| crate::lower::lower(&p, &parsed.expanded.map, &mut parsed.diags));
+    Lowered {
+        files: parsed.files,
+        main: parsed.main,
+        map: parsed.expanded.map,
+        files_read: parsed.expanded.files_read,
+        diags: parsed.diags,
+        module,
+    }
+}
+
+/// Preprocesses, parses, checks and lowers a file from disk (or from `loader`).
+pub fn lower_file(
+    path: &Path,
+    opts: &preprocess::Options,
+    loader: &mut dyn FileLoader,
+) -> io::Result<Lowered> {
+    check_file(path, opts, loader).map(lower_checked)
+}
+
+/// Preprocesses, parses, checks and lowers text that is not on disk.
+pub fn lower_text(
+    name: &str,
+    text: String,
+    opts: &preprocess::Options,
+    loader: &mut dyn FileLoader,
+) -> Lowered {
+    lower_checked(check_text(name, text, opts, loader))
 }
 
 /// Stack size for [`on_compiler_stack`]. The parser and the passes after it limit nesting, so
