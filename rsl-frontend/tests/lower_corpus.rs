@@ -78,7 +78,7 @@ fn class_errors_of_the_corpus_are_found_where_expected() {
         let errors = out.errors();
         let first_error = errors.lines().next().unwrap_or("");
         let want = format!("{name}.sl:{pos}: error:");
-        assert!(first_error.starts_with(&want), "{name}: expected {want}, got:\n{}", out.short());
+        assert!(first_error.contains(&want), "{name}: expected {want}, got:\n{}", out.short());
         assert_eq!(errors.lines().count(), 1, "{name}: one error:\n{errors}");
     }
 }

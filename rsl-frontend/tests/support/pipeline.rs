@@ -1,13 +1,14 @@
-//! Source text through the whole front end: preprocess, parse, check, lower.
+//! Source text through the whole front end (the driver's lowering step): preprocess, parse,
+//! check, lower.
 #![allow(dead_code)]
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use rsl_frontend::diag::{Diagnostics, RenderStyle, render_all};
+use rsl_frontend::driver;
 use rsl_frontend::ir::Module;
-use rsl_frontend::preprocess::{self, FsLoader, Options};
+use rsl_frontend::preprocess::{FsLoader, Options};
 use rsl_frontend::source::SourceFiles;
-use rsl_frontend::{lower, sema, syntax};
 
 pub struct Lowered {
     pub files: SourceFiles,
@@ -43,33 +44,16 @@ pub fn lower_text(name: &str, text: &str) -> Lowered {
 
 /// Runs the front end on `text`, with headers searched in `include_dirs`.
 pub fn lower_text_with_includes(name: &str, text: &str, include_dirs: &[PathBuf]) -> Lowered {
-    lower_source(PathBuf::from(name), name, text, include_dirs)
+    let opts = Options { include_dirs: include_dirs.to_vec(), ..Options::default() };
+    from_driver(driver::lower_text(name, text.to_string(), &opts, &mut FsLoader))
 }
 
 /// Runs the front end on the file at `path` (headers are found relative to it).
-pub fn lower_path(path: &std::path::Path, include_dirs: &[PathBuf]) -> Lowered {
-    let text = std::fs::read_to_string(path).expect("readable file");
-    let name = path.file_name().unwrap().to_string_lossy().to_string();
-    lower_source(path.to_path_buf(), &name, &text, include_dirs)
+pub fn lower_path(path: &Path, include_dirs: &[PathBuf]) -> Lowered {
+    let opts = Options { include_dirs: include_dirs.to_vec(), ..Options::default() };
+    from_driver(driver::lower_file(path, &opts, &mut FsLoader).expect("readable file"))
 }
 
-fn lower_source(path: PathBuf, name: &str, text: &str, include_dirs: &[PathBuf]) -> Lowered {
-    let opts = Options { include_dirs: include_dirs.to_vec(), ..Options::default() };
-    let mut files = SourceFiles::new();
-    let main = files.add(path, name.to_string(), text.to_string());
-    let mut diags = Diagnostics::new();
-    let exp = preprocess::preprocess(&mut files, main, &opts, &mut FsLoader, &mut diags);
-    if diags.has_errors() {
-        return Lowered { files, diags, module: None };
-    }
-    let ast = syntax::parse(&exp.text, &exp.map, &mut diags);
-    if diags.has_errors() {
-        return Lowered { files, diags, module: None };
-    }
-    let program = sema::check::check(&ast, &exp.map, &mut diags);
-    if diags.has_errors() {
-        return Lowered { files, diags, module: None };
-    }
-    let module = lower::lower(&program, &exp.map, &mut diags);
-    Lowered { files, diags, module: Some(module) }
+fn from_driver(l: driver::Lowered) -> Lowered {
+    Lowered { files: l.files, diags: l.diags, module: l.module }
 }
