@@ -342,3 +342,22 @@ fn calls_that_multiply_stop_at_a_limit() {
     assert_eq!(errs.len(), 1, "{errs:?}");
     assert!(errs[0].contains("more than 20000 copies of function bodies"), "{errs:?}");
 }
+
+#[test]
+fn random_takes_the_class_of_its_destination() {
+    // One value per grid for a uniform destination, one per point otherwise (and then the
+    // local is not demoted: its value really differs between points).
+    let src = "surface t()\n{\n    uniform float r = random();\n    float q = random();\n    Ci = r + q;\n}\n";
+    let module = assert_clean(src);
+    let unit = &module.units[0];
+    let class = |name: &str| unit.vars.iter().find(|v| v.name == name).unwrap().class;
+    assert_eq!(class("r"), Class::Uniform);
+    assert_eq!(class("q"), Class::Varying);
+    let randoms: Vec<Class> = main_of(&module)
+        .exprs
+        .iter()
+        .filter(|e| matches!(&e.kind, ir::ExprKind::Builtin { builtin, .. } if builtin.name == "random"))
+        .map(|e| e.class)
+        .collect();
+    assert_eq!(randoms, [Class::Uniform, Class::Varying]);
+}
