@@ -137,8 +137,12 @@ impl Lowerer<'_, '_> {
                 let class = self.var(var).class.join(self.class(idx));
                 self.push(ExprKind::Element(var, idx), elem, class, span)
             }
-            K::Channel { name, .. } => {
-                self.problem(Problem::error(span, messages::channel_unsupported().to_string()));
+            K::Channel { name, channel } => {
+                // Texture lookups are rejected when generating code; until they are supported
+                // the IR has no way to say which channel, so the selection is dropped (and
+                // said so), keeping the IR of such shaders printable.
+                self.problem(Problem::warning(span, messages::channel_unsupported().to_string()));
+                self.effect(channel);
                 self.value(name, want)
             }
             K::Member { base, name } => {

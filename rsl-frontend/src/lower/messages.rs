@@ -165,7 +165,8 @@ pub(crate) fn gather_output_not_variable(name: &str) -> String {
 }
 
 pub(crate) fn channel_unsupported() -> &'static str {
-    "texture channel selection (`\"map\"[channel]`) is not supported yet"
+    "texture channel selection (`\"map\"[channel]`) is not represented in the IR yet: the \
+     channel is ignored"
 }
 
 pub(crate) fn not_a_place() -> &'static str {
