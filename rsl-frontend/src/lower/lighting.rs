@@ -42,7 +42,7 @@ impl Lowerer<'_, '_> {
                     Some(v) => receive.push((name.to_string(), v)),
                     None => self.problem(
                         Problem::error(m.value.span, messages::receive_not_variable(&m.name))
-                            .label("not a variable"),
+                            .label(messages::not_a_variable_label()),
                     ),
                 }
             } else if m.name == "lightcache" {
@@ -130,7 +130,7 @@ impl Lowerer<'_, '_> {
                     Some(v) => outputs.push((m.name.clone(), v)),
                     None => self.problem(
                         Problem::error(m.value.span, messages::gather_output_not_variable(&m.name))
-                            .label("not a variable"),
+                            .label(messages::not_a_variable_label()),
                     ),
                 }
             } else {

@@ -149,6 +149,10 @@ pub(crate) fn receive_not_variable(name: &str) -> String {
     format!("the value of \"{name}\" must be a variable: the light's value is written into it")
 }
 
+pub(crate) fn not_a_variable_label() -> &'static str {
+    "not a variable"
+}
+
 pub(crate) fn unknown_illuminance_param(name: &str) -> String {
     format!(
         "illuminance does not know the parameter \"{name}\"; it takes \"send:light:NAME\", \
