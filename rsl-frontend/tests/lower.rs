@@ -361,3 +361,32 @@ fn random_takes_the_class_of_its_destination() {
         .collect();
     assert_eq!(randoms, [Class::Uniform, Class::Varying]);
 }
+
+#[test]
+fn message_passing_arguments_are_sorted_and_checked() {
+    let cases = [
+        (
+            "surface t() { illuminance(P, \"bogus\", 1) { Ci += Cl; } }",
+            "t.sl:1:30: error: illuminance does not know the parameter \"bogus\"; it takes \
+             \"send:light:NAME\", \"light:NAME\" and \"lightcache\"",
+        ),
+        (
+            "surface t() { float x[2]; illuminance(P, \"light:foo\", x[0]) { Ci += Cl; } }",
+            "t.sl:1:55: error: the value of \"light:foo\" must be a variable: the light's value \
+             is written into it",
+        ),
+        (
+            "surface t() { illuminance(P, \"lightcache\", \"keep\") { Ci += Cl; } }",
+            "t.sl:1:44: error: the value of \"lightcache\" must be the string \"refresh\"",
+        ),
+        (
+            "surface t() { float d[2]; gather(\"illuminance\", P, N, 1, 4, \"ray:length\", d[1]) \
+             { Ci += 1; } }",
+            "t.sl:1:75: error: the value of \"ray:length\" must be a variable: gather writes each \
+             ray's value into it",
+        ),
+    ];
+    for (src, want) in cases {
+        assert_eq!(errors(src), [want], "{src}");
+    }
+}
