@@ -64,6 +64,7 @@ use std::sync::Arc;
 use proc_macro2::TokenStream;
 use quote::quote;
 use rsl_frontend::ir::{Module, Unit, UnitKind};
+use rsl_frontend::syntax::ast::ShaderKind;
 use rsl_frontend::source::Span;
 
 pub use error::EmitError;
@@ -122,12 +123,29 @@ fn unit_tokens(
     let info = items::info(unit, kind)?;
     let params = items::param_items(unit, &tname)?;
     let entry = items::entry(&cx, &tname, run)?;
+    let variant = match kind {
+        ShaderKind::Surface => quote!(Surface),
+        ShaderKind::Displacement => quote!(Displacement),
+        ShaderKind::Light => quote!(Light),
+        ShaderKind::Volume => quote!(Volume),
+        ShaderKind::Imager => quote!(Imager),
+        ShaderKind::Transformation => {
+            return Err(EmitError::Unsupported {
+                what: "transformation shaders (obsolete since RenderMan 3.1)".into(),
+                span: unit.span,
+            });
+        }
+    };
     Ok(quote!(
         /// The gang width of the fused per-point loops.
         pub const GANG_W: usize = rt::gang::WIDTH;
         #info
         #params
         #entry
+        /// A new instance with the RSL defaults, as a shader registry builds it.
+        pub fn new_any() -> rt::registry::AnyShader {
+            rt::registry::AnyShader::#variant(::std::boxed::Box::new(<#tname as ::std::default::Default>::default()))
+        }
     ))
 }
 

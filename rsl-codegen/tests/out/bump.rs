@@ -181,3 +181,22 @@ impl ::rsl_runtime::shader::DisplacementShader for Bump {
         }
     }
 }
+/// A new instance with the RSL defaults, as a shader registry builds it.
+#[allow(
+    unused_variables,
+    unused_mut,
+    unused_assignments,
+    unused_parens,
+    unused_braces,
+    unused_labels,
+    unreachable_code,
+    non_snake_case,
+    clippy::all,
+    clippy::pedantic,
+    clippy::nursery
+)]
+pub fn new_any() -> ::rsl_runtime::registry::AnyShader {
+    ::rsl_runtime::registry::AnyShader::Displacement(
+        ::std::boxed::Box::new(<Bump as ::std::default::Default>::default()),
+    )
+}

@@ -161,3 +161,22 @@ impl ::rsl_runtime::shader::SurfaceShader for PrintfVarying {
         ::rsl_runtime::exec::printf(ctx, "printf_varying.sl@90", "once\n", &[]);
     }
 }
+/// A new instance with the RSL defaults, as a shader registry builds it.
+#[allow(
+    unused_variables,
+    unused_mut,
+    unused_assignments,
+    unused_parens,
+    unused_braces,
+    unused_labels,
+    unreachable_code,
+    non_snake_case,
+    clippy::all,
+    clippy::pedantic,
+    clippy::nursery
+)]
+pub fn new_any() -> ::rsl_runtime::registry::AnyShader {
+    ::rsl_runtime::registry::AnyShader::Surface(
+        ::std::boxed::Box::new(<PrintfVarying as ::std::default::Default>::default()),
+    )
+}

@@ -272,3 +272,22 @@ impl ::rsl_runtime::light::LightShader for Sun {
         ::std::boxed::Box::new(s)
     }
 }
+/// A new instance with the RSL defaults, as a shader registry builds it.
+#[allow(
+    unused_variables,
+    unused_mut,
+    unused_assignments,
+    unused_parens,
+    unused_braces,
+    unused_labels,
+    unreachable_code,
+    non_snake_case,
+    clippy::all,
+    clippy::pedantic,
+    clippy::nursery
+)]
+pub fn new_any() -> ::rsl_runtime::registry::AnyShader {
+    ::rsl_runtime::registry::AnyShader::Light(
+        ::std::boxed::Box::new(<Sun as ::std::default::Default>::default()),
+    )
+}
