@@ -33,7 +33,7 @@
 //! - Lights: `solar()` without an axis shines on each point along its normal (L = -N);
 //!   `surface()`, `displacement()`, `atmosphere()`, `incident()`, `opposite()` find nothing
 //!   (0, variable unchanged), as no other shader is bound in this runtime.
-//! - Lint allows: the generated items carry `#[allow(...)]` for `unused_*`, `non_snake_case`
+//! - Lint allows: the generated items carry `#[allow(...)]` for `dead_code`, `unused_*`, `non_snake_case`
 //!   (RSL names such as `Kd` are kept), `unused_labels`, `unreachable_code`, and
 //!   `clippy::all`, `clippy::pedantic`, `clippy::nursery` (the code mirrors the RSL source, so
 //!   whatever a shader writes — `x * 0`, `x == x`, 3.14159 — must not become a lint error).

@@ -37,7 +37,7 @@ fn absolutize(ts: TokenStream, rt: &TokenStream) -> TokenStream {
     out
 }
 
-const ALLOWS: &str = "#![allow(unused_variables, unused_mut, unused_assignments, unused_parens, \
+const ALLOWS: &str = "#![allow(dead_code, unused_variables, unused_mut, unused_assignments, unused_parens, \
 unused_braces, unused_labels, unreachable_code, non_snake_case, clippy::all, clippy::pedantic, \
 clippy::nursery)]";
 
