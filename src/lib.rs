@@ -3,13 +3,13 @@
 pub use rsl_frontend as frontend;
 pub use rsl_runtime as runtime;
 
-/// The shaders of shaders/ compiled into this crate.
+/// The shaders of shaders/ compiled into this crate by its build script (all but the ones that
+/// read texture maps, which are not supported yet).
 pub mod shaders {
-    use rsl_runtime::registry::Registry;
+    rsl_runtime::include_shaders!();
 
-    /// Every compiled-in shader by name. Empty until the code generator lands: the root
-    /// build.rs will then compile shaders/ and fill it.
-    pub fn registry() -> Registry {
-        Registry { entries: &[] }
+    /// Every compiled-in shader by name.
+    pub fn registry() -> rsl_runtime::registry::Registry {
+        REGISTRY
     }
 }

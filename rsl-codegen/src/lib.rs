@@ -39,6 +39,7 @@
 //!   whatever a shader writes — `x * 0`, `x == x`, 3.14159 — must not become a lint error).
 
 mod arrays;
+pub mod build;
 mod builtins;
 mod consts;
 mod control;
@@ -50,6 +51,7 @@ mod lights;
 mod locate;
 mod names;
 mod output;
+pub mod pipeline;
 mod plan;
 mod rsl_text;
 mod run;
@@ -64,9 +66,10 @@ use std::sync::Arc;
 use proc_macro2::TokenStream;
 use quote::quote;
 use rsl_frontend::ir::{Module, Unit, UnitKind};
-use rsl_frontend::syntax::ast::ShaderKind;
 use rsl_frontend::source::Span;
+use rsl_frontend::syntax::ast::ShaderKind;
 
+pub use build::{BuildError, Builder, Output, compile_dir};
 pub use error::EmitError;
 pub use locate::locator;
 

@@ -86,7 +86,7 @@ pub fn compile_file(path: &Path, opts: &CompileOptions) -> Result<CompiledFile, 
 pub fn compile_with(
     path: &Path,
     opts: &CompileOptions,
-    loader: &mut dyn FileLoader,
+    loader: &mut (dyn FileLoader + Send),
 ) -> Result<CompiledFile, CompileError> {
     let pp = opts.preprocess();
     let result = driver::on_compiler_stack(|| driver::lower_file(path, &pp, loader));
@@ -108,8 +108,10 @@ pub fn compile_with(
     let mut shaders = Vec::new();
     if let Some(module) = lowered.module.as_ref().filter(|_| !diags.has_errors()) {
         let source_name = path.display().to_string();
+        let mut emit = opts.emit.clone();
+        emit.locate = Some(crate::locator(&lowered.files, &lowered.map));
         for unit in &module.units {
-            match emit_unit(unit, &source_name, &opts.emit) {
+            match emit_unit(unit, &source_name, &emit) {
                 Ok(rust) => shaders.push(CompiledShader { name: unit.name.clone(), rust }),
                 Err(e) => diags.push(e.to_diagnostic(&lowered.map)),
             }

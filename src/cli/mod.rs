@@ -2,6 +2,9 @@
 
 mod check;
 mod common;
+mod emit;
+mod info;
+mod ir;
 mod parse;
 mod preprocess;
 mod shade;
@@ -29,6 +32,12 @@ enum Command {
     Preprocess(preprocess::Args),
     /// Run a shader on the canonical test grid (TESTGRID.md) and print its outputs.
     Shade(shade::Args),
+    /// Print the Rust code generated for a shader.
+    Emit(emit::Args),
+    /// Print the checked IR of a file in its stable text form.
+    Ir(ir::Args),
+    /// Describe a shader (type, parameters, methods), or list the builtin functions.
+    Info(info::Args),
 }
 
 /// Exit status for a shader with errors.
@@ -43,6 +52,9 @@ pub fn main() -> ExitCode {
         Command::Parse(args) => parse::run(args),
         Command::Preprocess(args) => preprocess::run(args),
         Command::Shade(args) => shade::run(args),
+        Command::Emit(args) => emit::run(args),
+        Command::Ir(args) => ir::run(args),
+        Command::Info(args) => info::run(args),
     });
     ExitCode::from(status)
 }

@@ -28,8 +28,8 @@ pub fn module_name(rsl_name: &str) -> String {
         "extern", "false", "fn", "for", "gen", "if", "impl", "in", "let", "loop", "match", "mod",
         "move", "mut", "pub", "ref", "return", "self", "Self", "static", "struct", "super",
         "trait", "true", "try", "type", "unsafe", "use", "where", "while", "abstract", "become",
-        "box", "do", "final", "macro", "override", "priv", "typeof", "unsized", "virtual",
-        "yield", "union",
+        "box", "do", "final", "macro", "override", "priv", "typeof", "unsized", "virtual", "yield",
+        "union",
     ];
     if KEYWORDS.contains(&rsl_name) { format!("{rsl_name}_") } else { rsl_name.to_string() }
 }
