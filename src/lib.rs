@@ -13,3 +13,18 @@ pub mod shaders {
         REGISTRY
     }
 }
+
+pub use rsl_codegen as codegen;
+
+#[doc(hidden)]
+pub use rsl_macros as __macros;
+
+/// `include_rsl!("shaders/x.sl")` for crates that depend on `rsl` only: the items of the
+/// shader's module, with the runtime reached through `rsl::runtime`. Options as for
+/// [`rsl_macros::include_rsl!`] (`include = "DIR"`, `define = "NAME[=VALUE]"`).
+#[macro_export]
+macro_rules! include_rsl {
+    ($path:literal $(, $key:ident = $value:literal)* $(,)?) => {
+        $crate::__macros::include_rsl!($path, runtime = "::rsl::runtime" $(, $key = $value)*);
+    };
+}
