@@ -90,3 +90,49 @@ fn preprocess_expands_macros_and_marks_lines() {
     assert!(out.starts_with(&format!("#line 1 \"{}\"\n", path.display())), "{out}");
     assert!(out.contains("surface s() { Ci = ((u) * 2); }"), "{out}");
 }
+
+#[test]
+fn info_describes_parameters_in_text_and_json() {
+    let o = rslc(&["info", "shaders/matte.sl"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert_eq!(stdout(&o), "surface matte\n    uniform float Ka = 1\n    uniform float Kd = 1\n");
+    let o = rslc(&["info", "--json", "shaders/matte.sl"]);
+    assert_eq!(
+        stdout(&o),
+        "{\"name\":\"matte\",\"type\":\"surface\",\"parameters\":[\
+         {\"name\":\"Ka\",\"type\":\"float\",\"class\":\"uniform\",\"output\":false,\"default\":1,\"space\":null},\
+         {\"name\":\"Kd\",\"type\":\"float\",\"class\":\"uniform\",\"output\":false,\"default\":1,\"space\":null}\
+         ],\"methods\":[]}\n"
+    );
+}
+
+#[test]
+fn info_lists_the_builtin_table() {
+    let o = rslc(&["info", "--builtins"]);
+    assert_eq!(o.status.code(), Some(0));
+    let out = stdout(&o);
+    // A few signatures every RSL user knows, in RSL spelling.
+    for sig in
+        ["float radians(float degrees);", "float smoothstep(float min, float max, float value);"]
+    {
+        assert!(out.lines().any(|l| l.starts_with(sig)), "missing {sig}");
+    }
+    assert!(out.lines().filter(|l| l.contains(" noise(")).count() >= 16, "noise overloads");
+}
+
+#[test]
+fn ir_and_emit_show_the_later_stages() {
+    let o = rslc(&["ir", "shaders/matte.sl"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(stdout(&o).starts_with("surface matte\n"), "{}", stdout(&o));
+    assert!(stdout(&o).contains("Oi: varying color = Os"), "{}", stdout(&o));
+    let o = rslc(&["emit", "shaders/matte.sl"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let out = stdout(&o);
+    assert!(out.contains("pub const INFO: ::rsl_runtime::info::ShaderInfo"), "{out}");
+    assert!(out.contains("pub struct Matte"), "{out}");
+    // A shader that reads a texture map checks, but cannot be emitted yet.
+    let o = rslc(&["emit", "shaders/bumpy.sl"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("not supported yet"), "{}", stderr(&o));
+}
