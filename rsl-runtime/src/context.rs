@@ -77,6 +77,15 @@ impl<'a> ShadeCtx<'a> {
         }
     }
 
+    /// Reports `problem` once per `site`, beside any other problem reported at the same site
+    /// (an unknown spline basis and a bad knot count of one call are two warnings). The text
+    /// is "SITE: MESSAGE", as for [`warn_once`](Self::warn_once).
+    pub fn warn_once_about(&self, site: &str, problem: &str, message: impl FnOnce() -> String) {
+        if self.warnings.first(&format!("{site}\u{0}{problem}")) {
+            self.services.warn(&format!("{site}: {}", message()));
+        }
+    }
+
     /// The matrix from space `name` to current space; an unknown name warns once and gives the
     /// identity.
     pub fn space_to_current(&self, name: &str, site: &str) -> Mat4 {
@@ -86,7 +95,7 @@ impl<'a> ShadeCtx<'a> {
         match self.services.space_to_current(name) {
             Some(m) => m,
             None => {
-                self.warn_once(&format!("{site}: space {name}"), || {
+                self.warn_once_about(site, &format!("space {name}"), || {
                     format!("unknown coordinate system \"{name}\"; using the identity")
                 });
                 Mat4::IDENTITY

@@ -203,10 +203,13 @@ pub fn grid_seed(g: &Grid) -> u32 {
     h ^ g.len() as u32
 }
 
-/// The spline basis named `name` (an unknown name warns once and gives Catmull-Rom).
+/// The spline basis named `name` (an unknown name warns once and gives Catmull-Rom). The
+/// warning has a key of its own, so a bad knot count at the same call is still reported.
 pub fn spline_basis(ctx: &ShadeCtx, site: &str, name: &str) -> crate::ops::spline::Basis {
     crate::ops::spline::Basis::from_name(name).unwrap_or_else(|| {
-        ctx.warn_once(site, || format!("unknown spline basis \"{name}\"; using catmull-rom"));
+        ctx.warn_once_about(site, &format!("basis {name}"), || {
+            format!("unknown spline basis \"{name}\"; using catmull-rom")
+        });
         crate::ops::spline::Basis::CatmullRom
     })
 }
@@ -215,7 +218,9 @@ pub fn spline_basis(ctx: &ShadeCtx, site: &str, name: &str) -> crate::ops::splin
 /// Catmull-Rom).
 pub fn filter(ctx: &ShadeCtx, site: &str, name: &str) -> crate::ops::math::Filter {
     crate::ops::math::Filter::from_name(name).unwrap_or_else(|| {
-        ctx.warn_once(site, || format!("unknown filter \"{name}\"; using catmull-rom"));
+        ctx.warn_once_about(site, &format!("filter {name}"), || {
+            format!("unknown filter \"{name}\"; using catmull-rom")
+        });
         crate::ops::math::Filter::CatmullRom
     })
 }

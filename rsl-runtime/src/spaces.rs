@@ -35,7 +35,7 @@ pub fn normal_matrix(ctx: &ShadeCtx, m: Mat4, site: &str) -> Mat3 {
 pub fn color_space(ctx: &ShadeCtx, name: &str, site: &str) -> Option<ColorSpace> {
     let found = ColorSpace::from_name(name);
     if found.is_none() {
-        ctx.warn_once(&format!("{site}: colour space {name}"), || {
+        ctx.warn_once_about(site, &format!("colour space {name}"), || {
             format!("unknown colour space \"{name}\"; the colour is left unchanged")
         });
     }
