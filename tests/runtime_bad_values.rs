@@ -35,6 +35,12 @@ mod formats {
 mod singular {
     rsl::include_rsl!("tests/rsl/runtime/singular.sl");
 }
+mod endless_grid_loop {
+    rsl::include_rsl!("tests/rsl/runtime/endless_grid_loop.sl");
+}
+mod comps {
+    rsl::include_rsl!("tests/rsl/runtime/comps.sl");
+}
 mod params {
     rsl::include_rsl!("tests/rsl/runtime/params.sl");
 }
@@ -88,10 +94,15 @@ impl Run {
 
 /// Shades two 4x4 test grids with `shader`, sharing one warning registry.
 fn shade(shader: &dyn SurfaceShader) -> Run {
+    shade_grids(shader, 2)
+}
+
+/// Shades `grids` 4x4 test grids with `shader`, sharing one warning registry.
+fn shade_grids(shader: &dyn SurfaceShader, grids: usize) -> Run {
     let host = Capture::default();
     let once = WarnOnce::default();
     let mut last = None;
-    for _ in 0..2 {
+    for _ in 0..grids {
         let mut g = Grid::test_grid(4, 4);
         let mut ctx = ShadeCtx::new(&host, &[]).with_warnings(&once);
         shader.surface(&mut g, &mut ctx);
@@ -191,6 +202,39 @@ fn a_loop_that_never_ends_stops_at_the_cap() {
     assert_eq!(r.warnings.len(), 1, "{:#?}", r.warnings);
     assert_eq!(r.count("loop stopped after 1000000 iterations"), 1);
     assert!(r.warnings[0].contains("tests/rsl/runtime/endless_loop.sl:5:"), "{}", r.warnings[0]);
+}
+
+#[test]
+fn uniform_loops_and_loops_over_the_whole_grid_stop_at_the_cap_too() {
+    // One grid: a million steps of a whole-grid loop take seconds in a debug build.
+    let r = shade_grids(&endless_grid_loop::EndlessGridLoop::default(), 1);
+    let cap = rsl::runtime::exec::LOOP_CAP as f32;
+    assert_eq!(r.float("un", 0), cap);
+    for k in 0..16 {
+        assert_eq!(r.float("n", k), cap, "iterations at point {k}");
+    }
+    assert_eq!(r.warnings.len(), 2, "{:#?}", r.warnings);
+    assert_eq!(r.count("loop stopped after 1000000 iterations"), 2);
+}
+
+#[test]
+fn bad_component_indices_nan_indices_and_two_problems_at_one_call() {
+    let r = shade(&comps::Comps::default());
+    // comp(identity, 4, 0) is out of range: 0; setcomp(m, 0, -1, 5) leaves m the identity
+    assert_eq!(r.float("mc", 0), 0.0);
+    assert_eq!(r.float("ms", 0), 1.0);
+    for k in 0..16 {
+        assert_eq!(r.float("nanidx", k), 0.0, "a[NaN]");
+        assert_eq!(r.float("infidx", k), 0.0, "a[inf]");
+        // knots {1, 2} -> {1, 2, 2, 2}, Catmull-Rom (the unknown basis' stand-in) at 1/2:
+        // (-1 + 18 + 18 - 2)/16
+        assert_eq!(r.float("both", k), 33.0 / 16.0);
+    }
+    assert_eq!(r.count("array index NaN"), 1, "{:#?}", r.warnings);
+    assert_eq!(r.count("array index inf"), 1, "{:#?}", r.warnings);
+    // comp, setcomp, the two indices, and both problems of the spline call
+    assert_eq!(r.count("unknown spline basis \"nobasis\""), 1, "{:#?}", r.warnings);
+    assert_eq!(r.warnings.len(), 6, "{:#?}", r.warnings);
 }
 
 #[test]
