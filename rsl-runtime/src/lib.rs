@@ -26,6 +26,7 @@ pub mod light;
 pub mod ops;
 pub mod params;
 pub mod registry;
+pub mod results;
 pub mod services;
 pub mod shader;
 pub mod spaces;
