@@ -430,13 +430,22 @@ fn defaults(unit: &Unit, ps: &[PInfo]) -> Result<TokenStream> {
 
 /// The entry point of the shader's type.
 pub(crate) fn entry(cx: &UnitCx, tname: &Ident, body_ts: TokenStream) -> Result<TokenStream> {
+    // After the body: the results that hold NaN or an infinity warn (rt::results).
+    let site = cx.site_lit(cx.unit.span);
+    let check = |globals: &[&str]| quote!(rt::results::check(ctx, #site, g, &[#(#globals),*]););
     let (tr, method, ret, tail) = match cx.kind {
-        ShaderKind::Surface => (quote!(SurfaceShader), quote!(surface), quote!(), quote!()),
-        ShaderKind::Displacement => {
-            (quote!(DisplacementShader), quote!(displacement), quote!(), quote!())
+        ShaderKind::Surface => {
+            (quote!(SurfaceShader), quote!(surface), quote!(), check(&["Ci", "Oi"]))
         }
-        ShaderKind::Volume => (quote!(VolumeShader), quote!(volume), quote!(), quote!()),
-        ShaderKind::Imager => (quote!(ImagerShader), quote!(imager), quote!(), quote!()),
+        ShaderKind::Displacement => {
+            (quote!(DisplacementShader), quote!(displacement), quote!(), check(&["P", "N"]))
+        }
+        ShaderKind::Volume => {
+            (quote!(VolumeShader), quote!(volume), quote!(), check(&["Ci", "Oi"]))
+        }
+        ShaderKind::Imager => {
+            (quote!(ImagerShader), quote!(imager), quote!(), check(&["Ci", "Oi", "alpha"]))
+        }
         ShaderKind::Light => {
             let ambient = !has_light_statement(cx.unit);
             let tail = if ambient {

@@ -22,9 +22,16 @@
 //!   "FILE:LINE:COL" when [`EmitOptions::locate`] is given (else "FILE@BYTE"): unknown spaces
 //!   and colour spaces (identity / unchanged), singular matrices (identity), bad component
 //!   indices, bad spline knot counts, bad formats, and loops that run
-//!   `rsl_runtime::exec::LOOP_CAP` (1e6) iterations (they stop there). Float division by
-//!   zero gives the IEEE result (inf or NaN) and does **not**
-//!   warn: a check in every division of every fused loop costs more than it tells.
+//!   `rsl_runtime::exec::LOOP_CAP` (1e6) iterations (they stop there). Two problems at one
+//!   site (an unknown spline basis and a bad knot count) are two warnings.
+//! - **Non-finite values**: float division by zero gives the IEEE result (inf or NaN), and
+//!   arithmetic and shadeops follow IEEE or the limits `rsl_runtime::ops` documents, without a
+//!   warning where they happen (a check in every division of every fused loop costs more than it
+//!   tells). Instead, when the shader has finished a grid, each of its results (Ci and Oi, P and
+//!   N of a displacement, alpha of an imager, every output parameter) that holds NaN or an
+//!   infinity warns once per shader and result (`rsl_runtime::results::check`, site = the
+//!   shader's name); the values are kept as computed. Light shaders are not checked: what they
+//!   produce reaches the surface's Ci.
 //! - **printf** prints once per active point, lane by lane, gang by gang (flat index order for
 //!   one call; two calls in one loop interleave per gang of 8 points). A printf of uniform values
 //!   under uniform control prints once per grid.

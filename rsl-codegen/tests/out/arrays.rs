@@ -347,6 +347,7 @@ impl ::rsl_runtime::shader::SurfaceShader for Arrays {
                 v5_Oi.store(&mut g.oi, __base, __tail);
             }
         }
+        ::rsl_runtime::results::check(ctx, "arrays.sl@0", g, &["Ci", "Oi"]);
     }
 }
 /// A new instance with the RSL defaults, as a shader registry builds it.

@@ -185,6 +185,7 @@ impl ::rsl_runtime::shader::DisplacementShader for Bump {
             v2_N = ::rsl_runtime::wide::calculatenormal(&__a1, g);
             v2_N.store(&mut g.n);
         }
+        ::rsl_runtime::results::check(ctx, "bump.sl@0", g, &["P", "N"]);
     }
 }
 /// A new instance with the RSL defaults, as a shader registry builds it.

@@ -170,6 +170,7 @@ impl ::rsl_runtime::shader::SurfaceShader for Endless {
                 v0_Ci.store(&mut g.ci, __base, __tail);
             }
         }
+        ::rsl_runtime::results::check(ctx, "endless.sl@0", g, &["Ci", "Oi"]);
     }
 }
 /// A new instance with the RSL defaults, as a shader registry builds it.

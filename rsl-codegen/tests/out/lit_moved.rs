@@ -279,6 +279,7 @@ impl ::rsl_runtime::shader::SurfaceShader for LitMoved {
                 ));
             v0_Ci.store(&mut g.ci);
         }
+        ::rsl_runtime::results::check(ctx, "lit_moved.sl@0", g, &["Ci", "Oi"]);
     }
 }
 /// A new instance with the RSL defaults, as a shader registry builds it.

@@ -275,6 +275,7 @@ impl ::rsl_runtime::shader::SurfaceShader for Messages {
                 v1_Ci.store(&mut g.ci, __base, __tail);
             }
         }
+        ::rsl_runtime::results::check(ctx, "messages.sl@0", g, &["Ci", "Oi"]);
     }
 }
 /// A new instance with the RSL defaults, as a shader registry builds it.

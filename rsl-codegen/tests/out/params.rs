@@ -320,6 +320,7 @@ impl ::rsl_runtime::shader::SurfaceShader for Params {
             "total",
             ::rsl_runtime::value::Value::Float(v4_total),
         );
+        ::rsl_runtime::results::check(ctx, "params.sl@0", g, &["Ci", "Oi"]);
     }
 }
 /// A new instance with the RSL defaults, as a shader registry builds it.

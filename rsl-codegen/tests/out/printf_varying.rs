@@ -165,6 +165,7 @@ impl ::rsl_runtime::shader::SurfaceShader for PrintfVarying {
             }
         }
         ::rsl_runtime::exec::printf(ctx, "printf_varying.sl@90", "once\n", &[]);
+        ::rsl_runtime::results::check(ctx, "printf_varying.sl@0", g, &["Ci", "Oi"]);
     }
 }
 /// A new instance with the RSL defaults, as a shader registry builds it.

@@ -231,6 +231,7 @@ impl ::rsl_runtime::shader::SurfaceShader for Straight {
                 v5_Oi.store(&mut g.oi, __base, __tail);
             }
         }
+        ::rsl_runtime::results::check(ctx, "straight.sl@0", g, &["Ci", "Oi"]);
     }
 }
 /// A new instance with the RSL defaults, as a shader registry builds it.
