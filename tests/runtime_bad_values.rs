@@ -148,9 +148,21 @@ fn non_finite_values_follow_ieee_and_the_documented_limits() {
         let ci = r.grid.ci.get(k);
         assert!(ci.y.is_nan() && ci.z == f32::INFINITY, "Ci at point {k}: {ci}");
     }
-    // rsl-codegen's rules: arithmetic and these shadeops do not warn (their results are
-    // defined), and division by zero gives the IEEE value without a warning.
-    assert_eq!(r.warnings, Vec::<String>::new());
+    // rsl-codegen's rules: arithmetic and shadeops do not warn where they happen (their
+    // results are defined); a result of the shader that holds NaN or an infinity warns once per
+    // result, over both grids: Ci and the outputs quot, nanv and pwz (nrm, nz, sq, lg and pw
+    // are finite).
+    assert_eq!(r.warnings.len(), 4, "{:#?}", r.warnings);
+    for what in ["Ci is", "output parameter quot", "output parameter nanv", "output parameter pwz"]
+    {
+        assert_eq!(r.count(what), 1, "{what}: {:#?}", r.warnings);
+    }
+    assert_eq!(r.count("Ci is NaN or infinite at 16 of 16 points (the first is point 0)"), 1);
+    // 1/s is infinite in the first column only: 4 of the 16 points
+    assert_eq!(r.count("quot is NaN or infinite at 4 of 16 points (the first is point 0)"), 1);
+    for w in &r.warnings {
+        assert!(w.contains("tests/rsl/runtime/nonfinite.sl:4:9: "), "the shader's site: {w}");
+    }
 }
 
 #[test]
