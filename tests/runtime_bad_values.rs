@@ -11,11 +11,14 @@ use rsl::runtime::context::{ShadeCtx, WarnOnce};
 use rsl::runtime::glam::Vec3;
 use rsl::runtime::grid::Grid;
 use rsl::runtime::services::Services;
-use rsl::runtime::shader::{Shader, SurfaceShader};
+use rsl::runtime::shader::{DisplacementShader, Shader, SurfaceShader};
 use rsl::runtime::value::{ParamError, Value};
 
 mod nonfinite {
     rsl::include_rsl!("tests/rsl/runtime/nonfinite.sl");
+}
+mod nonfinite_displacement {
+    rsl::include_rsl!("tests/rsl/runtime/nonfinite_displacement.sl");
 }
 mod array_index {
     rsl::include_rsl!("tests/rsl/runtime/array_index.sl");
@@ -150,11 +153,17 @@ fn non_finite_values_follow_ieee_and_the_documented_limits() {
     }
     // rsl-codegen's rules: arithmetic and shadeops do not warn where they happen (their
     // results are defined); a result of the shader that holds NaN or an infinity warns once per
-    // result, over both grids: Ci and the outputs quot, nanv and pwz (nrm, nz, sq, lg and pw
-    // are finite).
-    assert_eq!(r.warnings.len(), 4, "{:#?}", r.warnings);
-    for what in ["Ci is", "output parameter quot", "output parameter nanv", "output parameter pwz"]
-    {
+    // result, over both grids: Ci and the outputs quot, nanv, pwz and cdiv (nrm, nz, sq, lg
+    // and pw are finite).
+    assert_eq!(r.float("cdiv", 0), f32::INFINITY, "1/0 in uniform code");
+    assert_eq!(r.warnings.len(), 5, "{:#?}", r.warnings);
+    for what in [
+        "Ci is",
+        "output parameter quot",
+        "output parameter nanv",
+        "output parameter pwz",
+        "output parameter cdiv is NaN or infinite at 1 of 1 points",
+    ] {
         assert_eq!(r.count(what), 1, "{what}: {:#?}", r.warnings);
     }
     assert_eq!(r.count("Ci is NaN or infinite at 16 of 16 points (the first is point 0)"), 1);
@@ -163,6 +172,29 @@ fn non_finite_values_follow_ieee_and_the_documented_limits() {
     for w in &r.warnings {
         assert!(w.contains("tests/rsl/runtime/nonfinite.sl:4:9: "), "the shader's site: {w}");
     }
+}
+
+#[test]
+fn a_displacement_that_moves_points_to_infinity_warns_once_for_p() {
+    let host = Capture::default();
+    let once = WarnOnce::default();
+    let d = nonfinite_displacement::NonfiniteDisplacement::default();
+    for _ in 0..2 {
+        let mut g = Grid::test_grid(4, 4);
+        let mut ctx = ShadeCtx::new(&host, &[]).with_warnings(&once);
+        d.displacement(&mut g, &mut ctx);
+        for k in 0..16 {
+            let (i, _) = column(k);
+            let p = g.p.get(k);
+            // (u, v, 1) / 0: x is 0/0 = NaN in the first column, else +inf; z is +inf
+            assert!(if i == 0 { p.x.is_nan() } else { p.x == f32::INFINITY }, "P at {k}: {p}");
+            assert_eq!(p.z, f32::INFINITY);
+            assert_eq!(g.n.get(k), Vec3::new(0.0, 0.0, -1.0));
+        }
+    }
+    let warnings = host.warnings.into_inner().unwrap();
+    assert_eq!(warnings.len(), 1, "{warnings:#?}");
+    assert!(warnings[0].contains("P is NaN or infinite at 16 of 16 points"), "{}", warnings[0]);
 }
 
 #[test]
@@ -316,4 +348,10 @@ fn bad_parameters_by_name_are_errors_and_change_nothing() {
     // and a good value still works
     assert!(s.set_param("Kd", &Value::Float(1.0)).is_ok());
     assert_eq!(s.get_param("Kd"), Some(Value::Float(1.0)));
+    // a per-point value shorter than the grid reads as 0 past its end (rsl_runtime::varying)
+    assert!(s.set_param("w", &Value::VaryingFloat(vec![2.0, 2.0])).is_ok());
+    let r = shade(&s);
+    assert_eq!(r.grid.ci.get(1), Vec3::new(6.0, 3.0, 1.5));
+    assert_eq!(r.grid.ci.get(2), Vec3::ZERO);
+    assert!(r.warnings.is_empty(), "{:#?}", r.warnings);
 }

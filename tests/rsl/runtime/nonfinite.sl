@@ -4,7 +4,8 @@
 surface nonfinite(output varying float quot = 0; output varying float nanv = 0;
                   output varying float nrm = 0; output varying float nz = 0;
                   output varying float sq = 0; output varying float lg = 0;
-                  output varying float pw = 0; output varying float pwz = 0;)
+                  output varying float pw = 0; output varying float pwz = 0;
+                  output uniform float cdiv = 0;)
 {
     float zero = s * 0;
     float inf = 1 / zero;
@@ -17,6 +18,7 @@ surface nonfinite(output varying float quot = 0; output varying float nanv = 0;
     lg = log(zero);
     pw = pow(-2 - s * 0, 0.5);
     pwz = pow(zero, -1);
+    cdiv = 1 / 0;
     Ci = color(quot, nanv, inf);
     Oi = 1;
 }
