@@ -298,7 +298,7 @@ fn bad_spline_knot_counts_and_bases_give_defined_values() {
 }
 
 #[test]
-fn bad_formats_print_defined_text() {
+fn bad_formats_print_defined_text_and_bad_patterns_match_nothing() {
     let r = shade(&formats::Formats::default());
     // two printf calls, once per point, on two grids
     assert_eq!(r.printed.len(), 2 * 2 * 16);
@@ -308,8 +308,10 @@ fn bad_formats_print_defined_text() {
     for k in 0..16 {
         assert_eq!(r.float("done", k), 1.0, "format(\"%d%\", 5) is \"5%\"");
     }
+    // an unterminated bracket is a bad pattern: no match
+    assert_eq!(r.float("matched", 0), 0.0);
     // one warning per call
-    assert_eq!(r.warnings.len(), 3, "{:#?}", r.warnings);
+    assert_eq!(r.warnings.len(), 4, "{:#?}", r.warnings);
 }
 
 #[test]
