@@ -152,10 +152,9 @@ fn scratch_crate(lib: &str) -> PathBuf {
     );
     write_if_changed(&dir.join("Cargo.toml"), &manifest);
     // The workspace's lock file, so that --offline finds exactly the versions already fetched.
+    // (Cargo drops the entries this crate does not use; that does not make it rebuild.)
     if let Ok(lock) = std::fs::read_to_string(root().join("Cargo.lock")) {
-        if !dir.join("Cargo.lock").exists() {
-            write_if_changed(&dir.join("Cargo.lock"), &lock);
-        }
+        write_if_changed(&dir.join("Cargo.lock"), &lock);
     }
     write_if_changed(&dir.join("src/lib.rs"), lib);
     dir

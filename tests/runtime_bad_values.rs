@@ -273,12 +273,16 @@ fn bad_component_indices_nan_indices_and_two_problems_at_one_call() {
         // knots {1, 2} -> {1, 2, 2, 2}, Catmull-Rom (the unknown basis' stand-in) at 1/2:
         // (-1 + 18 + 18 - 2)/16
         assert_eq!(r.float("both", k), 33.0 / 16.0);
+        // comp(Cs, 3) is out of range: 0
+        assert_eq!(r.float("colc", k), 0.0);
     }
     assert_eq!(r.count("array index NaN"), 1, "{:#?}", r.warnings);
     assert_eq!(r.count("array index inf"), 1, "{:#?}", r.warnings);
-    // comp, setcomp, the two indices, and both problems of the spline call
+    // comp, setcomp, the two indices, both problems of the spline call, the colour component
     assert_eq!(r.count("unknown spline basis \"nobasis\""), 1, "{:#?}", r.warnings);
-    assert_eq!(r.warnings.len(), 6, "{:#?}", r.warnings);
+    assert_eq!(r.count("needs at least 4 knots, but 2 were given"), 1, "{:#?}", r.warnings);
+    assert_eq!(r.count("component index 3 is outside 0..2"), 1, "{:#?}", r.warnings);
+    assert_eq!(r.warnings.len(), 7, "{:#?}", r.warnings);
 }
 
 #[test]
