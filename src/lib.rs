@@ -28,3 +28,5 @@ macro_rules! include_rsl {
         $crate::__macros::include_rsl!($path, runtime = "::rsl::runtime" $(, $key = $value)*);
     };
 }
+
+pub mod shade;

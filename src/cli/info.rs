@@ -11,8 +11,8 @@ use rsl::frontend::preprocess::FsLoader;
 use rsl::frontend::sema::{Class, Type};
 
 use super::common::{PreprocessorFlags, print_diagnostics, print_plain_error};
-use super::shade_output::{float, string};
 use super::{EXIT_ERRORS, EXIT_USAGE};
+use rsl::shade::output::{float, string};
 
 #[derive(clap::Args)]
 pub(crate) struct Args {

@@ -8,8 +8,8 @@ mod ir;
 mod parse;
 mod preprocess;
 mod shade;
-mod shade_output;
-mod shade_values;
+mod shade_cache;
+mod shade_project;
 
 use std::process::ExitCode;
 

@@ -4,8 +4,8 @@
 
 use std::fmt::Write;
 
-use rsl::runtime::glam::{Mat4, Vec3};
-use rsl::runtime::ops::matrix;
+use crate::runtime::glam::{Mat4, Vec3};
+use crate::runtime::ops::matrix;
 
 /// One printed variable over the grid.
 pub(crate) enum Column {
@@ -15,7 +15,7 @@ pub(crate) enum Column {
     Strings(Vec<String>),
 }
 
-pub(crate) fn float(out: &mut String, f: f32) {
+pub fn float(out: &mut String, f: f32) {
     if f.is_finite() {
         // Rust prints the shortest text that reads back as the same f32.
         let _ = write!(out, "{f}");
@@ -24,7 +24,7 @@ pub(crate) fn float(out: &mut String, f: f32) {
     }
 }
 
-pub(crate) fn string(out: &mut String, s: &str) {
+pub fn string(out: &mut String, s: &str) {
     out.push('"');
     for c in s.chars() {
         match c {

@@ -2,10 +2,10 @@
 //! floats `0.5`; colors, points, vectors and normals `r,g,b`; matrices 16 comma-separated
 //! numbers (row-major); strings as given; arrays as comma-separated elements.
 
-use rsl::runtime::glam::{Mat4, Vec3};
-use rsl::runtime::info::{ParamInfo, ParamType};
-use rsl::runtime::ops::matrix;
-use rsl::runtime::value::Value;
+use crate::runtime::glam::{Mat4, Vec3};
+use crate::runtime::info::{ParamInfo, ParamType};
+use crate::runtime::ops::matrix;
+use crate::runtime::value::Value;
 
 fn floats(text: &str) -> Result<Vec<f32>, String> {
     text.split(',')

@@ -1,0 +1,208 @@
+//! The test-grid runner behind `rslc shade` (TESTGRID.md): runs one shader, with its lights,
+//! on the canonical grid and returns its outputs as JSON.
+//!
+//! It works on any [`Registry`]: rslc runs it on the shaders compiled into it, and the small
+//! programs that rslc builds for other files (a cached cargo project) run it on theirs, so both
+//! paths behave the same. A file is matched to its registry entry by its source text.
+
+mod args;
+mod columns;
+pub mod output;
+mod services;
+mod values;
+
+use std::path::Path;
+use std::process::ExitCode;
+use std::sync::Arc;
+
+use clap::Parser;
+
+use crate::runtime::context::ShadeCtx;
+use crate::runtime::glam::Mat4;
+use crate::runtime::grid::Grid;
+use crate::runtime::info::ShaderType;
+use crate::runtime::light::LightInstance;
+use crate::runtime::registry::{AnyShader, Registry, RegistryEntry};
+
+pub use args::Args;
+use args::split_overrides;
+use columns::{global_column, param_column};
+use output::json;
+use services::TestServices;
+use values::{parse_matrix, parse_param};
+
+/// Exit status when the shader did not compile or cannot run.
+pub const EXIT_SHADER: u8 = 1;
+/// Exit status for bad arguments.
+pub const EXIT_USAGE: u8 = 2;
+
+/// A usage problem (exit 2) or a shader problem (exit 1), with its message.
+enum Failure {
+    Usage(String),
+    Shader(String),
+}
+
+/// Runs `args` on the shaders of `registry`: prints the JSON on stdout, errors on stderr, and
+/// returns the exit status (0 ok, 1 shader problem, 2 bad arguments).
+pub fn run(args: &Args, registry: Registry) -> u8 {
+    match shade(args, registry) {
+        Ok(text) => {
+            print!("{text}");
+            0
+        }
+        Err(Failure::Usage(m)) => {
+            eprintln!("error: {m}");
+            EXIT_USAGE
+        }
+        Err(Failure::Shader(m)) => {
+            eprintln!("error: {m}");
+            EXIT_SHADER
+        }
+    }
+}
+
+#[derive(Parser)]
+#[command(name = "rslc shade", about = "Run a shader on the canonical test grid (TESTGRID.md)")]
+struct Cli {
+    #[command(flatten)]
+    args: Args,
+}
+
+/// The `main` of a shade program: the arguments of `rslc shade` (without `shade`) from the
+/// command line, run on `registry`.
+pub fn main(registry: Registry) -> ExitCode {
+    let cli = Cli::parse();
+    ExitCode::from(run(&cli.args, registry))
+}
+
+/// The entry of `registry` compiled from `file`'s current text, if any.
+pub fn find_compiled(
+    registry: Registry,
+    file: &Path,
+) -> std::io::Result<Option<&'static RegistryEntry>> {
+    let text = normalize(&std::fs::read_to_string(file)?);
+    Ok(registry.entries.iter().find(|e| normalize(e.source) == text))
+}
+
+fn compiled(registry: Registry, file: &Path) -> Result<&'static RegistryEntry, Failure> {
+    let found = find_compiled(registry, file)
+        .map_err(|e| Failure::Usage(format!("cannot read `{}`: {e}", file.display())))?;
+    found.ok_or_else(|| {
+        Failure::Shader(format!(
+            "`{}` is not one of the shaders compiled into this program",
+            file.display()
+        ))
+    })
+}
+
+fn normalize(s: &str) -> String {
+    s.replace("\r\n", "\n")
+}
+
+fn parse_grid(text: &str) -> Result<(usize, usize), Failure> {
+    let bad = || Failure::Usage(format!("--grid takes WxH with W, H >= 1, not `{text}`"));
+    let (w, h) = text.split_once(['x', 'X']).ok_or_else(bad)?;
+    let (w, h): (usize, usize) = (w.parse().map_err(|_| bad())?, h.parse().map_err(|_| bad())?);
+    if w == 0 || h == 0 {
+        return Err(bad());
+    }
+    Ok((w, h))
+}
+
+fn instantiate(entry: &RegistryEntry, assignments: &[&str]) -> Result<AnyShader, Failure> {
+    let mut values = Vec::new();
+    for a in assignments {
+        let (name, text) = a
+            .split_once('=')
+            .ok_or_else(|| Failure::Usage(format!("expected NAME=VALUE, not `{a}`")))?;
+        let info = entry.info.param(name).ok_or_else(|| {
+            Failure::Usage(format!("shader `{}` has no parameter `{name}`", entry.info.name))
+        })?;
+        let value = parse_param(info, text).map_err(Failure::Usage)?;
+        values.push((name, value));
+    }
+    entry.instantiate(&values).map_err(|e| Failure::Usage(e.to_string()))
+}
+
+fn spaces(args: &Args) -> Result<TestServices, Failure> {
+    let mut spaces = Vec::new();
+    for s in &args.spaces {
+        let (name, m) = s
+            .split_once('=')
+            .ok_or_else(|| Failure::Usage(format!("--space takes NAME=16 numbers, not `{s}`")))?;
+        spaces.push((name.to_string(), parse_matrix(m).map_err(Failure::Usage)?));
+    }
+    Ok(TestServices { spaces })
+}
+
+fn lights(args: &Args, registry: Registry) -> Result<Vec<LightInstance>, Failure> {
+    let mut lights = Vec::new();
+    for spec in &args.lights {
+        let (file, overrides) = split_overrides(spec);
+        let light_entry = compiled(registry, Path::new(file))?;
+        let inst = instantiate(light_entry, &overrides)?;
+        let light = inst.into_light().ok_or_else(|| {
+            Failure::Usage(format!(
+                "--light {file}: `{}` is not a light shader",
+                light_entry.info.name
+            ))
+        })?;
+        // A light's shader space is the current space (TESTGRID.md).
+        lights.push(LightInstance::new(Arc::clone(&light), Mat4::IDENTITY));
+    }
+    Ok(lights)
+}
+
+fn shade(args: &Args, registry: Registry) -> Result<String, Failure> {
+    let (w, h) = parse_grid(&args.grid)?;
+    if !args.coshaders.is_empty() {
+        return Err(Failure::Shader("--coshader: co-shaders are not supported yet".into()));
+    }
+    if args.format != "json" {
+        return Err(Failure::Usage(format!(
+            "--format {}: only json is supported yet",
+            args.format
+        )));
+    }
+    let services = spaces(args)?;
+    let entry = compiled(registry, &args.file)?;
+    let params: Vec<&str> = args.params.iter().map(String::as_str).collect();
+    let shader = instantiate(entry, &params)?;
+    let lights = lights(args, registry)?;
+
+    let mut g = Grid::test_grid(w, h);
+    let mut ctx = ShadeCtx::new(&services, &lights);
+    let default_print: &[&str] = match entry.info.ty {
+        ShaderType::Surface | ShaderType::Volume | ShaderType::Class => &["Ci", "Oi"],
+        ShaderType::Displacement => &["P", "N"],
+        ShaderType::Light => &["Cl", "L"],
+        ShaderType::Imager => &["Ci", "alpha"],
+    };
+    match &shader {
+        AnyShader::Surface(s) => s.surface(&mut g, &mut ctx),
+        AnyShader::Displacement(s) => s.displacement(&mut g, &mut ctx),
+        AnyShader::Volume(s) => s.volume(&mut g, &mut ctx),
+        AnyShader::Imager(s) => s.imager(&mut g, &mut ctx),
+        AnyShader::Light(s) => {
+            // A light runs over the grid with Ps = P (TESTGRID.md).
+            g.ps = g.p.clone();
+            s.light(&mut g, &mut ctx);
+        }
+    }
+
+    let names: Vec<String> = if args.print.is_empty() {
+        default_print.iter().map(|s| s.to_string()).collect()
+    } else {
+        args.print.clone()
+    };
+    let mut outputs = Vec::new();
+    for name in names {
+        let col = global_column(&g, &name)
+            .or_else(|| param_column(&g, &shader, &name))
+            .ok_or_else(|| {
+                Failure::Usage(format!("--print {name}: no such variable of `{}`", entry.info.name))
+            })?;
+        outputs.push((name, col));
+    }
+    Ok(json(entry.info.name, entry.info.ty.name(), (w, h), &outputs))
+}

@@ -1,0 +1,23 @@
+//! The host services of the test grid: the coordinate systems given with `--space`.
+
+use crate::runtime::glam::Mat4;
+use crate::runtime::services::Services;
+
+/// The coordinate systems given with --space (all others are the identity).
+pub(crate) struct TestServices {
+    pub(crate) spaces: Vec<(String, Mat4)>,
+}
+
+impl Services for TestServices {
+    fn space_to_current(&self, name: &str) -> Option<Mat4> {
+        if let Some((_, m)) = self.spaces.iter().find(|(n, _)| n == name) {
+            return Some(*m);
+        }
+        // Every space is the identity on the test grid unless given; an unknown user space is
+        // a warning and the identity too (TESTGRID.md).
+        match name {
+            "current" | "camera" | "object" | "shader" | "world" => Some(Mat4::IDENTITY),
+            _ => None,
+        }
+    }
+}
