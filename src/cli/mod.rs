@@ -10,6 +10,7 @@ mod preprocess;
 mod shade;
 mod shade_cache;
 mod shade_project;
+mod shade_prune;
 
 use std::process::ExitCode;
 

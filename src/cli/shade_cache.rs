@@ -6,7 +6,8 @@
 //! The cache folder is `$RSLC_CACHE_DIR`, else `rslc-cache` beside the folder of the rslc
 //! executable (`target/rslc-cache` for a `target/debug/rslc`). All shade programs share one
 //! cargo target folder there, so the first build compiles `rsl` and its dependencies once (a
-//! minute or two) and a program for an edited shader compiles only its own small crate.
+//! minute or two) and a program for an edited shader compiles only its own small crate. The
+//! cache keeps the most recently used programs (`shade_prune`).
 
 use std::ffi::OsString;
 use std::io::IsTerminal;
@@ -18,6 +19,7 @@ use rsl_codegen::pipeline::{CompileOptions, CompiledFile, compile_file};
 use super::EXIT_ERRORS;
 use super::shade::Args;
 use super::shade_project::{Project, project};
+use super::shade_prune;
 
 /// The folder shade programs and their build live in.
 fn cache_dir() -> PathBuf {
@@ -162,6 +164,7 @@ pub(crate) fn run(args: &Args, rsl_dir: &Path) -> u8 {
         eprintln!("error: cannot write the shade program to `{}`: {e}", dir.display());
         return EXIT_ERRORS;
     }
+    shade_prune::touch(&dir);
     let exe = match build(&cache, &dir, &p.name) {
         Ok(exe) => exe,
         Err(m) => {
@@ -169,6 +172,7 @@ pub(crate) fn run(args: &Args, rsl_dir: &Path) -> u8 {
             return EXIT_ERRORS;
         }
     };
+    shade_prune::prune(&cache, shade_prune::KEEP, shade_prune::GRACE, &p.name);
     match Command::new(&exe).args(shade_arguments()).status() {
         Ok(status) => status.code().map_or(EXIT_ERRORS, |c| u8::try_from(c).unwrap_or(EXIT_ERRORS)),
         Err(e) => {

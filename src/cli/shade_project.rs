@@ -81,7 +81,7 @@ pub(crate) fn project(compiled: &[CompiledFile], rsl_dir: &str) -> Result<Projec
         key.push(&f.path);
         key.push(&f.text);
     }
-    let name = format!("rslc-shade-{:016x}", fnv1a(&key));
+    let name = format!("{}{:016x}", super::shade_prune::PREFIX, fnv1a(&key));
     files.push(ProjectFile {
         path: "Cargo.toml".into(),
         text: format!(
