@@ -103,3 +103,23 @@ fn spaces_given_with_space_are_used_by_transform() {
     assert_triples("Pc", &triples(&j, "Pc"), &pc);
     assert_triples("Pu", &triples(&j, "Pu"), &pts.iter().map(Pt::p).collect::<Vec<_>>());
 }
+
+#[test]
+fn compiled_in_shaders_run_without_the_cache() {
+    // A cache folder that cannot be created: the compiled-in shader still runs (in rslc
+    // itself), while any other file fails to be built there, with an error and exit 1.
+    let run = |file: &str| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_rslc"))
+            .args(["shade", file, "--grid", "1x1"])
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .env("RSLC_CACHE_DIR", "/dev/null/rslc-cache")
+            .output()
+            .expect("rslc runs")
+    };
+    let o = run("shaders/constant.sl");
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let f = scratch("elsewhere.sl", "surface elsewhere()\n{\n    Ci = 1;\n}\n");
+    let o = run(f.to_str().unwrap());
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stderr(&o).contains("/dev/null/rslc-cache"), "{}", stderr(&o));
+}
