@@ -32,9 +32,10 @@
 //!   infinity warns once per shader and result (`rsl_runtime::results::check`, site = the
 //!   shader's name); the values are kept as computed. Light shaders are not checked: what they
 //!   produce reaches the surface's Ci.
-//! - **printf** prints once per active point, lane by lane, gang by gang (flat index order for
-//!   one call; two calls in one loop interleave per gang of 8 points). A printf of uniform values
-//!   under uniform control prints once per grid.
+//! - **printf** prints once per active point in REYES order: lowering marks printf calls as
+//!   barriers, so a statement holding one runs over the whole grid, and each call prints for
+//!   every active point in flat index order before the next call runs. A printf of uniform
+//!   values under uniform control prints once per grid.
 //! - **random()** is a hash of a per-grid seed, the point and the call's source position: a
 //!   uniform `random()` is one value per grid. (Calls repeated in a loop repeat their value.)
 //! - Lights: `solar()` without an axis shines on each point along its normal (L = -N);

@@ -302,7 +302,8 @@ pub enum ExprKind {
         else_: ExprId,
     },
     /// One builtin signature. `barrier` is set for calls that need neighbouring points
-    /// (Du, Dv, Deriv, calculatenormal, area, derivative-filtered calls).
+    /// (Du, Dv, Deriv, calculatenormal, area, derivative-filtered calls) and for printf,
+    /// whose output must come in REYES order (each call over the whole grid in turn).
     Builtin {
         builtin: BuiltinRef,
         args: Vec<Arg>,

@@ -60,7 +60,10 @@ impl Lowerer<'_, '_> {
         let class = bi::result_class(entry, values.iter().map(|v| self.class(*v)), self.kind)
             .unwrap_or(want.class.unwrap_or(Class::Varying));
         let has_out = out_args.iter().any(|a| matches!(a, Arg::Out(_)));
-        let barrier = entry.props.derivatives;
+        // Derivatives need the neighbours' values; printf is a barrier too, so that a varying
+        // printf prints in REYES order (each call over the whole grid, in flat index order,
+        // before the next statement), as TESTGRID.md defines, and not gang by gang.
+        let barrier = entry.props.derivatives || entry.name() == "printf";
         let kind = ExprKind::Builtin { builtin, args: out_args, barrier };
         let id = self.push(kind, ty, class, span);
         if has_out && !root && !ty.is_void() { self.spill(id, "call") } else { id }
