@@ -33,6 +33,8 @@ pub mod value;
 pub mod varying;
 pub mod wide;
 
+pub use info::ShaderInfo;
+
 /// Brings in the shaders a build script compiled with `rsl_codegen::compile_dir` (or a
 /// `Builder` with the default output folder): one `pub mod NAME` per shader, and
 /// `pub static REGISTRY` listing them by name.
