@@ -13,7 +13,8 @@
 //! default `::rsl_runtime`, and `rsl::include_rsl!` passes `::rsl::runtime`).
 //!
 //! Paths are relative to `CARGO_MANIFEST_DIR`; `$NAME` or `${NAME}` in a path is replaced by
-//! the environment variable `NAME` when the macro runs. Every file the shader reads (headers
+//! the environment variable `NAME` when the macro runs (messages show such paths with `$NAME`
+//! again, so they read the same on every machine). Every file the shader reads (headers
 //! too) becomes an `include_bytes!`, so cargo rebuilds when any of them changes. A shader error
 //! becomes a `compile_error!` holding the whole rendered diagnostic; the macro never panics.
 
@@ -74,7 +75,9 @@ impl Parse for Args {
 }
 
 /// `$NAME` / `${NAME}` replaced from the environment; `Err` names a variable that is not set.
-fn interpolate(text: &str) -> Result<String, String> {
+/// Each variable used is recorded in `used` (name, value), so that messages can show paths
+/// in the form the user wrote them.
+fn interpolate(text: &str, used: &mut Vec<(String, String)>) -> Result<String, String> {
     let mut out = String::new();
     let mut rest = text;
     while let Some(i) = rest.find('$') {
@@ -95,7 +98,12 @@ fn interpolate(text: &str) -> Result<String, String> {
             return Err(format!("`$` without a variable name in `{text}`"));
         }
         match std::env::var(name) {
-            Ok(v) => out.push_str(&v),
+            Ok(v) => {
+                out.push_str(&v);
+                if !v.is_empty() && !used.iter().any(|(n, _)| n == name) {
+                    used.push((name.to_string(), v));
+                }
+            }
             Err(_) => {
                 return Err(format!("environment variable `{name}` (used in `{text}`) is not set"));
             }
@@ -110,8 +118,8 @@ fn manifest_dir() -> PathBuf {
     std::env::var_os("CARGO_MANIFEST_DIR").map(PathBuf::from).unwrap_or_else(|| PathBuf::from("."))
 }
 
-fn resolve(lit: &LitStr) -> Result<PathBuf, syn::Error> {
-    let text = interpolate(&lit.value()).map_err(|m| syn::Error::new(lit.span(), m))?;
+fn resolve(lit: &LitStr, used: &mut Vec<(String, String)>) -> Result<PathBuf, syn::Error> {
+    let text = interpolate(&lit.value(), used).map_err(|m| syn::Error::new(lit.span(), m))?;
     let p = Path::new(&text);
     Ok(if p.is_absolute() { p.to_path_buf() } else { manifest_dir().join(p) })
 }
@@ -124,10 +132,11 @@ fn expand(args: Args) -> TokenStream2 {
 }
 
 fn try_expand(args: &Args) -> Result<TokenStream2, syn::Error> {
-    let path = resolve(&args.path)?;
+    let mut used = Vec::new();
+    let path = resolve(&args.path, &mut used)?;
     let mut opts = CompileOptions::default();
     for inc in &args.includes {
-        opts.include_dirs.push(resolve(inc)?);
+        opts.include_dirs.push(resolve(inc, &mut used)?);
     }
     for def in &args.defines {
         let d = def.value();
@@ -142,7 +151,7 @@ fn try_expand(args: &Args) -> Result<TokenStream2, syn::Error> {
     if !path.is_file() {
         return Err(syn::Error::new(
             args.path.span(),
-            format!("cannot find RSL file `{}`", shown(&path)),
+            format!("cannot find RSL file `{}`", relative(&path.display().to_string(), &used)),
         ));
     }
     let (result, read) = match compile_file(&path, &opts) {
@@ -180,18 +189,25 @@ fn try_expand(args: &Args) -> Result<TokenStream2, syn::Error> {
             Ok(quote! { #(#tracked)* #items })
         }
         Err(e) => {
-            let message = LitStr::new(&relative(&e.rendered), args.path.span());
+            // rustc puts `error: ` before the message: the first diagnostic's own goes.
+            let text = relative(&e.rendered, &used);
+            let text = text.strip_prefix("error: ").unwrap_or(&text).trim_end();
+            let message = LitStr::new(text, args.path.span());
             Ok(quote! { #(#tracked)* compile_error!(#message); })
         }
     }
 }
 
-/// Paths inside the crate are shown relative to it.
-fn relative(text: &str) -> String {
+/// Paths in messages: the value of each `$VAR` the user wrote is shown as `$VAR` again (so
+/// messages do not depend on the machine), and paths inside the crate relative to it.
+fn relative(text: &str, used: &[(String, String)]) -> String {
+    let mut out = text.to_string();
+    let mut vars: Vec<&(String, String)> = used.iter().collect();
+    // Longest values first, so that a variable whose value contains another's wins.
+    vars.sort_by_key(|(_, v)| std::cmp::Reverse(v.len()));
+    for (name, value) in vars {
+        out = out.replace(value.as_str(), &format!("${name}"));
+    }
     let root = format!("{}/", manifest_dir().display());
-    text.replace(&root, "")
-}
-
-fn shown(path: &Path) -> String {
-    relative(&path.display().to_string())
+    out.replace(&root, "")
 }
