@@ -138,7 +138,7 @@ fn default_info(c: &Const, unit: &Unit) -> Result<TokenStream> {
 }
 
 /// The text of a computed default: the expression the defaults body assigns to the parameter.
-fn computed_text(unit: &Unit, var: VarId) -> String {
+pub(crate) fn computed_text(unit: &Unit, var: VarId) -> String {
     let body = &unit.defaults;
     for s in &body.block.stmts {
         if let Stmt::Assign { place: Place::Var(v), value, .. } = s {

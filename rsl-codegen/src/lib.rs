@@ -43,6 +43,7 @@ pub mod build;
 mod builtins;
 mod consts;
 mod control;
+pub mod crate_emit;
 mod em;
 mod error;
 mod expr;
@@ -70,6 +71,7 @@ use rsl_frontend::source::Span;
 use rsl_frontend::syntax::ast::ShaderKind;
 
 pub use build::{BuildError, Builder, Output, compile_dir};
+pub use crate_emit::{CrateError, CrateReport, CrateSpec, emit_crate};
 pub use error::EmitError;
 pub use locate::locator;
 

@@ -9,6 +9,7 @@ use rsl_frontend::driver;
 use rsl_frontend::preprocess::{self, FileLoader, FsLoader};
 use rsl_frontend::source::SourceFiles;
 
+pub use crate::crate_emit::ParamDoc;
 use crate::{EmitOptions, emit_unit};
 
 /// How to compile: preprocessor settings and back-end options.
@@ -41,6 +42,10 @@ pub struct CompiledShader {
     pub name: String,
     /// The Rust items of its module (formatted unless formatting was turned off).
     pub rust: String,
+    /// The shader's type as RSL names it (`surface`, `light`, ...).
+    pub kind: &'static str,
+    /// Its parameters, described (for documentation such as an emitted crate's README).
+    pub params: Vec<ParamDoc>,
 }
 
 /// A file that compiled.
@@ -67,6 +72,9 @@ pub struct CompileError {
     /// The first error, one line.
     pub summary: String,
     pub files_read: Vec<PathBuf>,
+    /// The shader is valid RSL, but uses something the back end does not translate yet
+    /// (texture maps, ...): every error is a "not supported yet" of code generation.
+    pub unsupported: bool,
 }
 
 impl std::fmt::Display for CompileError {
@@ -99,6 +107,7 @@ pub fn compile_with(
                 summary: text.trim_end().to_string(),
                 rendered: text,
                 files_read: vec![path.to_path_buf()],
+                unsupported: false,
             });
         }
     };
@@ -106,14 +115,26 @@ pub fn compile_with(
     let mut diags = lowered.diags;
     let source_text = lowered.files.get(lowered.main).text.clone();
     let mut shaders = Vec::new();
+    let front_end_clean = !diags.has_errors();
+    let mut unsupported = false;
+    let mut internal = false;
     if let Some(module) = lowered.module.as_ref().filter(|_| !diags.has_errors()) {
         let source_name = path.display().to_string();
         let mut emit = opts.emit.clone();
         emit.locate = Some(crate::locator(&lowered.files, &lowered.map));
         for unit in &module.units {
             match emit_unit(unit, &source_name, &emit) {
-                Ok(rust) => shaders.push(CompiledShader { name: unit.name.clone(), rust }),
-                Err(e) => diags.push(e.to_diagnostic(&lowered.map)),
+                Ok(rust) => shaders.push(CompiledShader {
+                    name: unit.name.clone(),
+                    rust,
+                    kind: crate::crate_emit::kind_name(unit),
+                    params: crate::crate_emit::params(unit),
+                }),
+                Err(e) => {
+                    internal |= matches!(e, crate::EmitError::Internal(_));
+                    unsupported |= matches!(e, crate::EmitError::Unsupported { .. });
+                    diags.push(e.to_diagnostic(&lowered.map))
+                }
             }
         }
     }
@@ -124,6 +145,7 @@ pub fn compile_with(
             rendered: render(&lowered.files, &diags, RenderStyle::Rich),
             summary: first_error(&lowered.files, &diags),
             files_read,
+            unsupported: front_end_clean && unsupported && !internal,
         });
     }
     let warnings: Vec<&Diagnostic> = diags.iter().collect();

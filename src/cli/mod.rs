@@ -2,6 +2,7 @@
 
 mod check;
 mod common;
+mod crate_cmd;
 mod emit;
 mod info;
 mod ir;
@@ -38,6 +39,8 @@ enum Command {
     Ir(ir::Args),
     /// Describe a shader (type, parameters, methods), or list the builtin functions.
     Info(info::Args),
+    /// Make a standalone Rust crate of the shaders in a folder (depends on rsl-runtime only).
+    Crate(crate_cmd::Args),
 }
 
 /// Exit status for a shader with errors.
@@ -55,6 +58,7 @@ pub fn main() -> ExitCode {
         Command::Emit(args) => emit::run(args),
         Command::Ir(args) => ir::run(args),
         Command::Info(args) => info::run(args),
+        Command::Crate(args) => crate_cmd::run(args),
     });
     ExitCode::from(status)
 }

@@ -15,3 +15,4 @@ mod builder;
 mod output;
 
 pub use builder::{BuildError, Builder, Output, compile_dir};
+pub(crate) use output::{module_name, write_if_changed};

@@ -1,0 +1,147 @@
+//! `rslc crate`: a crate made from shaders/ builds offline, passes the test it carries and one
+//! added here, is accepted by `cargo package`, and is not rewritten when nothing changed.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+use std::time::SystemTime;
+
+const REPO: &str = env!("CARGO_MANIFEST_DIR");
+
+fn rslc(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_rslc"))
+        .args(args)
+        .current_dir(REPO)
+        .output()
+        .expect("rslc runs")
+}
+
+fn cargo(dir: &Path, args: &[&str]) -> Output {
+    let target = Path::new(env!("CARGO_TARGET_TMPDIR")).join("crate-target");
+    Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
+        .args(args)
+        .current_dir(dir)
+        .env("CARGO_TARGET_DIR", target)
+        .env_remove("RUSTFLAGS")
+        .output()
+        .expect("cargo runs")
+}
+
+fn text(b: &[u8]) -> String {
+    String::from_utf8_lossy(b).into_owned()
+}
+
+/// Every file under `dir` with its modification time.
+fn files(dir: &Path) -> Vec<(PathBuf, SystemTime)> {
+    let mut out = Vec::new();
+    let mut todo = vec![dir.to_path_buf()];
+    while let Some(d) = todo.pop() {
+        for e in std::fs::read_dir(d).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                todo.push(p);
+            } else {
+                let t = std::fs::metadata(&p).unwrap().modified().unwrap();
+                out.push((p, t));
+            }
+        }
+    }
+    out.sort();
+    out
+}
+
+/// A test added to the generated crate: a shader built by name with a parameter set by name
+/// keeps that value and the RSL defaults of the others (plastic.sl: Kd = 0.5).
+const HOST_TEST: &str = r#"
+use rsl_runtime::value::Value;
+
+#[test]
+fn plastic_by_name() {
+    let s = std_shaders::instantiate("plastic", &[("Ks", Value::Float(0.25))]).unwrap().unwrap();
+    assert_eq!(s.shader().get_param("Ks"), Some(Value::Float(0.25)));
+    assert_eq!(s.shader().get_param("Kd"), Some(Value::Float(0.5)));
+    assert_eq!(s.info().ty, rsl_runtime::info::ShaderType::Surface);
+    assert!(std_shaders::REGISTRY.get("pointlight").is_some());
+}
+"#;
+
+#[test]
+fn a_crate_of_the_shader_library() {
+    let out = std::env::temp_dir().join(format!("rsl-crate-test-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let out_s = out.display().to_string();
+    let runtime = format!("{REPO}/rsl-runtime");
+    let args = [
+        "crate",
+        "shaders",
+        "--name",
+        "std-shaders",
+        "--out",
+        &out_s,
+        "--runtime-path",
+        &runtime,
+        "--description",
+        "The rsl shader library",
+        "--repository",
+        "https://example.invalid/std-shaders",
+    ];
+    let o = rslc(&args);
+    let err = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(0), "{err}");
+    // The shaders that read texture maps are left out, each named.
+    for f in ["bumpy.sl", "paintedplastic.sl", "shinymetal.sl"] {
+        assert!(err.contains(&format!("warning: `{f}` left out of the crate")), "{err}");
+    }
+
+    let manifest = std::fs::read_to_string(out.join("Cargo.toml")).unwrap();
+    assert!(manifest.contains("name = \"std-shaders\"\n"), "{manifest}");
+    assert!(manifest.contains("description = \"The rsl shader library\"\n"), "{manifest}");
+    let dep = format!("rsl-runtime = {{ version = \"0.1.0\", path = \"{runtime}\" }}");
+    assert!(manifest.contains(&dep), "{manifest}");
+    let readme = std::fs::read_to_string(out.join("README.md")).unwrap();
+    assert!(readme.contains("### `plastic` (surface, from `plastic.sl`)"), "{readme}");
+    assert!(readme.contains("| `uniform float Ks` | `0.5` |"), "{readme}");
+    assert!(readme.contains("- `bumpy.sl`: "), "{readme}");
+    // No path of this machine in the generated sources.
+    let lib = std::fs::read_to_string(out.join("src/lib.rs")).unwrap();
+    assert!(lib.contains("pub mod plastic;") && !lib.contains(REPO), "{lib}");
+    assert!(!std::fs::read_to_string(out.join("src/plastic.rs")).unwrap().contains(REPO));
+
+    // Unchanged inputs: no file is written again.
+    let before = files(&out);
+    let o = rslc(&args);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    assert!(text(&o.stderr).contains("0 files written"), "{}", text(&o.stderr));
+    assert_eq!(files(&out), before);
+
+    // `cargo package` accepts the manifest and lists the crate's files.
+    let p = cargo(&out, &["package", "--list", "--offline", "--allow-dirty"]);
+    assert!(p.status.success(), "{}", text(&p.stderr));
+    let listed = text(&p.stdout);
+    for f in ["Cargo.toml", "README.md", "src/lib.rs", "src/plastic.rs"] {
+        assert!(listed.lines().any(|l| l == f), "{listed}");
+    }
+
+    // It builds offline and its tests pass, with one more test added here.
+    std::fs::copy(Path::new(REPO).join("Cargo.lock"), out.join("Cargo.lock")).unwrap();
+    std::fs::create_dir_all(out.join("tests")).unwrap();
+    std::fs::write(out.join("tests/host.rs"), HOST_TEST).unwrap();
+    let t = cargo(&out, &["test", "--offline"]);
+    let log = format!("{}{}", text(&t.stdout), text(&t.stderr));
+    assert!(t.status.success(), "{log}");
+    assert!(log.contains("test tests::the_registry_lists_every_shader ... ok"), "{log}");
+    assert!(log.contains("test plastic_by_name ... ok"), "{log}");
+    let _ = std::fs::remove_dir_all(&out);
+}
+
+#[test]
+fn strict_makes_unsupported_shaders_an_error() {
+    let out = std::env::temp_dir().join(format!("rsl-crate-strict-{}", std::process::id()));
+    let out_s = out.display().to_string();
+    let o = rslc(&["crate", "shaders", "--name", "s", "--out", &out_s, "--strict"]);
+    let err = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.contains("not supported yet: texture()"), "{err}");
+    assert!(!out.exists(), "no crate is written when a shader fails");
+    let o = rslc(&["crate", "shaders", "--name", "1bad", "--out", &out_s]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o.stderr));
+}
