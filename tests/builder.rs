@@ -1,0 +1,153 @@
+//! The build.rs path end to end: the fixture crate in tests/fixtures/builder (its build.rs is
+//! `rsl_codegen::compile_dir("shaders")?`) is copied to a scratch folder and built with
+//! `cargo build --offline`; edits to a shader and to a header are picked up, unchanged inputs
+//! rewrite nothing, errors fail the build with the full diagnostic and a warning is one
+//! `cargo:warning` line. It also prints how long `compile_dir` took (cold and with nothing
+//! changed), read from a file the fixture's build.rs writes.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+use std::time::SystemTime;
+
+const REPO: &str = env!("CARGO_MANIFEST_DIR");
+
+/// The fixture, copied to a fresh scratch folder with its Cargo.toml filled in.
+fn fixture() -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("rsl-builder-fixture-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let src = Path::new(REPO).join("tests/fixtures/builder");
+    for rel in ["build.rs", "src/main.rs", "shaders/tint.sl", "shaders/tint.h", "shaders/warns.sl"]
+    {
+        let to = dir.join(rel);
+        std::fs::create_dir_all(to.parent().unwrap()).unwrap();
+        std::fs::copy(src.join(rel), &to).unwrap();
+    }
+    let manifest = std::fs::read_to_string(src.join("Cargo.toml.in")).unwrap();
+    std::fs::write(dir.join("Cargo.toml"), manifest.replace("@REPO@", REPO)).unwrap();
+    // The workspace's lock file, so that the offline build resolves to the cached versions.
+    std::fs::copy(Path::new(REPO).join("Cargo.lock"), dir.join("Cargo.lock")).unwrap();
+    dir
+}
+
+/// `cargo ARGS --offline` in `dir`, with a target folder shared by the runs of this test.
+fn cargo(dir: &Path, args: &[&str]) -> Output {
+    let target = Path::new(env!("CARGO_TARGET_TMPDIR")).join("fixture-target");
+    Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
+        .args(args)
+        .arg("--offline")
+        .current_dir(dir)
+        .env("CARGO_TARGET_DIR", target)
+        .env_remove("RUSTFLAGS")
+        .output()
+        .expect("cargo runs")
+}
+
+fn text(bytes: &[u8]) -> String {
+    String::from_utf8_lossy(bytes).into_owned()
+}
+
+/// Builds and runs the fixture; returns its standard output.
+fn build_and_run(dir: &Path) -> String {
+    let b = cargo(dir, &["build"]);
+    assert!(b.status.success(), "the fixture does not build:\n{}", text(&b.stderr));
+    let r = cargo(dir, &["run", "-q"]);
+    assert!(r.status.success(), "the fixture does not run:\n{}", text(&r.stderr));
+    text(&r.stdout)
+}
+
+fn line<'a>(stdout: &'a str, key: &str) -> &'a str {
+    stdout
+        .lines()
+        .find_map(|l| l.strip_prefix(key))
+        .unwrap_or_else(|| panic!("no `{key}` in:\n{stdout}"))
+}
+
+/// The generated files with their modification times.
+fn generated(out_dir: &Path) -> Vec<(PathBuf, SystemTime)> {
+    let mut files: Vec<(PathBuf, SystemTime)> = std::fs::read_dir(out_dir.join("rsl"))
+        .unwrap()
+        .map(|e| {
+            let p = e.unwrap().path();
+            let t = std::fs::metadata(&p).unwrap().modified().unwrap();
+            (p, t)
+        })
+        .collect();
+    files.sort();
+    files
+}
+
+fn micros(out_dir: &Path) -> String {
+    std::fs::read_to_string(out_dir.join("compile_dir_micros")).unwrap()
+}
+
+/// Sets a file's modification time to now without changing it, as an editor's save would.
+fn touch(path: &Path) {
+    let f = std::fs::File::options().append(true).open(path).unwrap();
+    f.set_modified(SystemTime::now()).unwrap();
+}
+
+#[test]
+fn a_build_script_compiles_the_shader_folder() {
+    let dir = fixture();
+    let first = cargo(&dir, &["build"]);
+    let err = text(&first.stderr);
+    assert!(first.status.success(), "the fixture does not build:\n{err}");
+    // The warning of warns.sl arrives as one cargo:warning line, with its position.
+    let warnings: Vec<&str> = err.lines().filter(|l| l.contains("hides the predefined")).collect();
+    assert_eq!(warnings.len(), 1, "{err}");
+    assert!(warnings[0].starts_with("warning: builder-fixture@0.0.0: shaders/warns.sl:4:11:"));
+
+    // tint: Ci = (Kd * SCALE, 0.25, 0) with Kd = 1 and SCALE = 0.5 from tint.h.
+    let out = build_and_run(&dir);
+    assert_eq!(line(&out, "Ci = "), "0.5 0.25 0");
+    assert_eq!(line(&out, "shaders = "), "tint warns");
+    let out_dir = PathBuf::from(line(&out, "OUT_DIR = "));
+    let cold = micros(&out_dir);
+    let files = generated(&out_dir);
+    let names: Vec<String> =
+        files.iter().map(|(p, _)| p.file_name().unwrap().to_string_lossy().into()).collect();
+    assert_eq!(names, ["shaders.rs", "tint.rs", "warns.rs"]);
+
+    // Nothing changed: no generated file is rewritten, also when the build script reruns
+    // because a shader's modification time changed.
+    build_and_run(&dir);
+    assert_eq!(generated(&out_dir), files);
+    touch(&dir.join("shaders/tint.sl"));
+    build_and_run(&dir);
+    assert_eq!(generated(&out_dir), files);
+    let warm = micros(&out_dir);
+    eprintln!("compile_dir of the fixture's shaders/: cold {cold} us, unchanged {warm} us");
+
+    // A shader edit: Kd = 2 gives 2 * 0.5.
+    let tint = dir.join("shaders/tint.sl");
+    let src = std::fs::read_to_string(&tint).unwrap();
+    std::fs::write(&tint, src.replace("float Kd = 1", "float Kd = 2")).unwrap();
+    assert_eq!(line(&build_and_run(&dir), "Ci = "), "1 0.25 0");
+    let after = generated(&out_dir);
+    let changed: Vec<bool> = files.iter().zip(&after).map(|(a, b)| a.1 != b.1).collect();
+    // Only tint.rs changed (shaders.rs holds the sources in its registry, so it changes too).
+    assert_eq!(changed, [true, true, false], "{files:?}\n{after:?}");
+
+    // A header edit: SCALE = 0.25 gives 2 * 0.25.
+    std::fs::write(dir.join("shaders/tint.h"), "#define SCALE 0.25\n").unwrap();
+    assert_eq!(line(&build_and_run(&dir), "Ci = "), "0.5 0.25 0");
+
+    // A shader with an error fails the build with the whole diagnostic on stderr.
+    std::fs::write(
+        dir.join("shaders/broken.sl"),
+        "surface broken(float Kd = 1)\n{\n    float x = Kd\n    Ci = x;\n}\n",
+    )
+    .unwrap();
+    let b = cargo(&dir, &["build"]);
+    let err = text(&b.stderr);
+    assert!(!b.status.success(), "{err}");
+    assert!(err.contains("error: expected ';' after this declaration"), "{err}");
+    assert!(err.contains("--> shaders/broken.sl:3:17"), "{err}");
+    assert!(err.contains("3 |     float x = Kd\n"), "{err}");
+    assert!(err.contains("^ add ';' here"), "{err}");
+
+    // Removing it makes the build pass again.
+    std::fs::remove_file(dir.join("shaders/broken.sl")).unwrap();
+    assert_eq!(line(&build_and_run(&dir), "Ci = "), "0.5 0.25 0");
+    let _ = std::fs::remove_dir_all(&dir);
+}
