@@ -145,6 +145,7 @@ fn a_build_script_compiles_the_shader_folder() {
     assert!(err.contains("--> shaders/broken.sl:3:17"), "{err}");
     assert!(err.contains("3 |     float x = Kd\n"), "{err}");
     assert!(err.contains("^ add ';' here"), "{err}");
+    assert_eq!(err.matches("expected ';' after this declaration").count(), 1, "{err}");
 
     // Removing it makes the build pass again.
     std::fs::remove_file(dir.join("shaders/broken.sl")).unwrap();

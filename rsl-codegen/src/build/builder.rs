@@ -192,10 +192,8 @@ impl Builder {
             }
         }
         if !errors.is_empty() {
-            // Cargo shows a failed build script's stderr: the full diagnostics go there.
-            for e in &errors {
-                eprint!("{}", e.rendered);
-            }
+            // The error holds every diagnostic in full; `main` returning it prints them once
+            // on stderr, which cargo shows for a failed build script.
             return Err(BuildError::Shader(errors));
         }
         self.write(out_dir, compiled, files_read)
