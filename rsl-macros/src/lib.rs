@@ -211,3 +211,33 @@ fn relative(text: &str, used: &[(String, String)]) -> String {
     let root = format!("{}/", manifest_dir().display());
     out.replace(&root, "")
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn variables_are_replaced_and_recorded() {
+        // cargo sets CARGO for every test it runs.
+        let cargo = std::env::var("CARGO").expect("cargo sets CARGO for tests");
+        let mut used = Vec::new();
+        assert_eq!(interpolate("${CARGO}/x", &mut used).unwrap(), format!("{cargo}/x"));
+        assert_eq!(interpolate("$CARGO.sl", &mut used).unwrap(), format!("{cargo}.sl"));
+        assert_eq!(used, [("CARGO".to_string(), cargo.clone())]);
+        assert!(interpolate("$RSL_SURELY_NOT_SET_1234/x", &mut used).is_err());
+        assert!(interpolate("a $ b", &mut used).is_err());
+        assert!(interpolate("${CARGO", &mut used).is_err());
+        assert_eq!(interpolate("no variables", &mut used).unwrap(), "no variables");
+    }
+
+    #[test]
+    fn messages_show_variables_as_written() {
+        let used = vec![
+            ("A".to_string(), "/m/repo".to_string()),
+            ("B".to_string(), "/m/repo/tests/ui".to_string()),
+        ];
+        // The longer value wins where both match.
+        let text = "--> /m/repo/tests/ui/x.sl:1:2 and /m/repo/shaders/y.sl";
+        assert_eq!(relative(text, &used), "--> $B/x.sl:1:2 and $A/shaders/y.sl");
+    }
+}
