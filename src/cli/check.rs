@@ -1,4 +1,5 @@
-//! `rslc check FILE...`: preprocess, parse and check every file.
+//! `rslc check FILE...`: preprocess, parse and check every file, including the storage-class
+//! rules, which are checked while lowering (they depend on how functions are instantiated).
 
 use std::path::PathBuf;
 
@@ -24,14 +25,13 @@ pub(crate) fn run(args: Args) -> u8 {
     let opts = args.pp.options();
     let (mut failed, mut errors, mut warnings) = (0usize, 0usize, 0usize);
     for path in &args.files {
-        match driver::check_file(path, &opts, &mut FsLoader) {
-            Ok(checked) => {
-                let parsed = &checked.parsed;
-                print_diagnostics(&parsed.files, &parsed.diags);
-                errors += parsed.diags.error_count();
-                warnings += parsed.diags.warning_count();
-                let deny = args.warnings_as.is_some() && parsed.diags.warning_count() > 0;
-                if parsed.has_errors() || deny {
+        match driver::lower_file(path, &opts, &mut FsLoader) {
+            Ok(lowered) => {
+                print_diagnostics(&lowered.files, &lowered.diags);
+                errors += lowered.diags.error_count();
+                warnings += lowered.diags.warning_count();
+                let deny = args.warnings_as.is_some() && lowered.diags.warning_count() > 0;
+                if lowered.has_errors() || deny {
                     failed += 1;
                 }
             }
