@@ -1,0 +1,34 @@
+//! The ceiling of `benches/shaders/fbm.sl`: six octaves of the runtime's gradient noise per
+//! gang, the uniform loop over octaves outside the lanes.
+
+use super::lanes::{W, gangs};
+use rsl_runtime::gang::{Lanes, Lanes3};
+use rsl_runtime::grid::Grid;
+use rsl_runtime::ops::noise::noise3;
+
+/// Parameters (the shader's defaults in the benchmark).
+pub struct Fbm {
+    pub octaves: f32,
+    pub lacunarity: f32,
+    pub gain: f32,
+    pub frequency: f32,
+}
+
+pub fn shade(p: &Fbm, g: &mut Grid) {
+    for (base, tail) in gangs(g.len()) {
+        let mut pp = Lanes3::<W>::load(&g.p, base) * p.frequency;
+        let mut sum = Lanes::<W>::splat(0.0);
+        let mut amp = 1.0f32;
+        let mut i = 0.0f32;
+        while i < p.octaves {
+            let nz = Lanes::<W>::from_fn(|l| noise3(pp.lane(l)));
+            sum = sum + (2.0 * nz - 1.0).map(f32::abs) * amp;
+            amp *= p.gain;
+            pp = pp * p.lacunarity;
+            i += 1.0;
+        }
+        let os = Lanes3::<W>::load(&g.os, base);
+        os.store(&mut g.oi, base, tail);
+        (os * Lanes3::<W>::load(&g.cs, base) * sum).store(&mut g.ci, base, tail);
+    }
+}
