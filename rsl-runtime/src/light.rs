@@ -175,25 +175,61 @@ pub(crate) fn evaluate_lights(
             }
         }
         ctx.shader_space = saved_space;
-        let n = g.len();
-        let l = Triples::from_fn(n, |k| -g.l.get(k));
+        let mut l = g.l;
+        negate(&mut l);
         out.push(LightSample { light: index, cl: g.cl, ol: g.ol, l, emission, outputs });
     }
     out
 }
 
-/// The grid a light runs on: the surface's grid, with Ps = the shaded points, P = the light's
-/// position (the origin of its shader space), and Cl = Ol = L = 0 to start.
+/// The grid a light runs on: Ps = the shaded points, P = the light's position (the origin of
+/// its shader space), Cl = Ol = L = 0 to start, and the surface's geometry (N, Ng, dPdu, dPdv,
+/// u, v, du, dv, s, t) and uniforms. The globals a light shader cannot read (Cs, Os, I, Ci,
+/// Oi, dPdtime: see the checker's light globals) are left empty rather than copied (a load
+/// from them would give 0), and no output parameters of the surface come along.
 fn light_grid(surface: &Grid, ps: &Triples, shader_space: Mat4) -> Grid {
     let n = surface.len();
-    let mut g = surface.clone();
     let origin = shader_space.project_point3(Vec3::ZERO);
-    g.ps = ps.clone();
-    g.p = Triples::splat(n, origin);
-    g.cl = Triples::splat(n, Vec3::ZERO);
-    g.ol = Triples::splat(n, Vec3::ZERO);
-    g.l = Triples::splat(n, Vec3::ZERO);
-    g
+    Grid {
+        nu: surface.nu,
+        nv: surface.nv,
+        p: Triples::splat(n, origin),
+        n: surface.n.clone(),
+        ng: surface.ng.clone(),
+        i: Triples::default(),
+        dpdu: surface.dpdu.clone(),
+        dpdv: surface.dpdv.clone(),
+        dpdtime: Triples::default(),
+        cs: Triples::default(),
+        os: Triples::default(),
+        ci: Triples::default(),
+        oi: Triples::default(),
+        ps: ps.clone(),
+        l: Triples::splat(n, Vec3::ZERO),
+        cl: Triples::splat(n, Vec3::ZERO),
+        ol: Triples::splat(n, Vec3::ZERO),
+        s: surface.s.clone(),
+        t: surface.t.clone(),
+        u: surface.u.clone(),
+        v: surface.v.clone(),
+        du: surface.du.clone(),
+        dv: surface.dv.clone(),
+        e: surface.e,
+        time: surface.time,
+        dtime: surface.dtime,
+        alpha: surface.alpha,
+        ncomps: surface.ncomps,
+        outputs: Vec::new(),
+    }
+}
+
+/// Negates every component in place (the light's L, from the light, becomes the surface's L).
+fn negate(t: &mut Triples) {
+    for c in [&mut t.x, &mut t.y, &mut t.z] {
+        for v in c.iter_mut() {
+            *v = -*v;
+        }
+    }
 }
 
 #[cfg(test)]
