@@ -66,6 +66,9 @@ impl Em<'_, '_> {
                 Arg::Out(_) => return Err(EmitError::internal("lighting output argument")),
             }
         }
+        if self.mode == Mode::Gang {
+            return self.lighting_gang(name, &ls, &vals, span);
+        }
         let p = self.point();
         let f = names::ident(&format!("{name}_at"));
         let v = self.map(Shape::T, &vals, span, |a| quote!(rt::illum::#f(&#ls, #p #(, #a)*)))?;
@@ -76,6 +79,25 @@ impl Em<'_, '_> {
             let body = v.ts;
             Ok(Val::new(self.lanes_fn(Shape::T, body, span)?, Shape::T, true))
         }
+    }
+
+    /// A lighting shadeop in a fused loop: one call over the whole gang (`illum::NAME_gang`),
+    /// which runs light by light with lane masks and vectorizes, instead of a per-lane loop
+    /// over the lights. Uniform arguments are spread over the lanes.
+    fn lighting_gang(&mut self, name: &str, ls: &Ident, vals: &[Val], span: Span) -> Result<Val> {
+        let mut args = Vec::new();
+        for v in vals {
+            args.push(if v.vary { v.ts.clone() } else { self.splat(v, span)? });
+        }
+        let ids = self.bind(
+            &args
+                .into_iter()
+                .zip(vals)
+                .map(|(ts, v)| Val::new(ts, v.shape, true))
+                .collect::<Vec<_>>(),
+        );
+        let f = names::ident(&format!("{name}_gang"));
+        Ok(Val::new(quote!(rt::illum::#f::<GANG_W>(&#ls, __base #(, #ids)*)), Shape::T, true))
     }
 
     /// The cone test of a light direction `l` (a bound lane value) as a mask, or the current

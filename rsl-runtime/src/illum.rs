@@ -10,8 +10,8 @@ use std::sync::Arc;
 use glam::Vec3;
 
 use crate::context::ShadeCtx;
-use crate::gang::{Lanes3, Mask};
-use crate::light::{LightSample, category_matches};
+use crate::gang::{Lanes, Lanes3, Mask};
+use crate::light::{Emission, LightSample, category_matches};
 use crate::ops::lighting;
 use crate::value::Value;
 use crate::wide::{Wide3, WideMask};
@@ -154,6 +154,109 @@ pub fn phong_at(set: &LightSet, k: usize, n: Vec3, v: Vec3, size: f32) -> Vec3 {
         if in_cone(l, n, HEMISPHERE) {
             acc += lighting::phong_term_with(cl, l, r, size);
         }
+    }
+    acc
+}
+
+/// A light's L and Cl over the lanes `base..base+W` (0 past the grid's end) and the lanes it
+/// shines on: SoA loads, no per-lane lookups.
+#[inline(always)]
+fn gang_light<const W: usize>(s: &LightSample, base: usize) -> (Lanes3<W>, Lanes3<W>, Mask<W>) {
+    let lit = match &s.emission {
+        Emission::Ambient => Mask::NONE,
+        Emission::Lit(m) => Mask::from_fn(|i| {
+            let k = base + i;
+            k < s.cl.len() && m.get(k).copied().unwrap_or(false)
+        }),
+    };
+    (Lanes3::load(&s.l, base), Lanes3::load(&s.cl, base), lit)
+}
+
+/// The lanes where `l` lies in the hemisphere around `n` ([`in_cone`] with half-angle PI/2).
+#[inline(always)]
+fn gang_hemisphere<const W: usize>(l: Lanes3<W>, n: Lanes3<W>) -> Mask<W> {
+    Mask::from_fn(|i| in_cone(l.lane(i), n.lane(i), HEMISPHERE))
+}
+
+/// `ambient()` over the lanes `base..base+W`: the same sum as [`ambient_at`], light by light.
+pub fn ambient_gang<const W: usize>(set: &LightSet, base: usize) -> Lanes3<W> {
+    let mut acc = Lanes3::splat(Vec3::ZERO);
+    for s in set.iter().filter(|s| s.is_ambient()) {
+        let cl = Lanes3::load(&s.cl, base);
+        let inside = Mask::from_fn(|i| base + i < s.cl.len());
+        acc = Lanes3::select(inside, acc + cl, acc);
+    }
+    acc
+}
+
+/// `diffuse(n)` over the lanes `base..base+W`: the sum of [`diffuse_at`], in the same order
+/// (so the same values), light by light over the whole gang.
+pub fn diffuse_gang<const W: usize>(set: &LightSet, base: usize, n: Lanes3<W>) -> Lanes3<W> {
+    let mut acc = Lanes3::splat(Vec3::ZERO);
+    for (i, s) in set.iter().enumerate() {
+        if set.nondiffuse[i] {
+            continue;
+        }
+        let (l, cl, lit) = gang_light::<W>(s, base);
+        let m = lit & gang_hemisphere(l, n);
+        if m.none() {
+            continue;
+        }
+        let t = Lanes3::from_fn(|k| lighting::diffuse_term(cl.lane(k), l.lane(k), n.lane(k)));
+        acc = Lanes3::select(m, acc + t, acc);
+    }
+    acc
+}
+
+/// `specular(n, v, roughness)` over the lanes `base..base+W` (the sum of [`specular_at`]).
+pub fn specular_gang<const W: usize>(
+    set: &LightSet,
+    base: usize,
+    n: Lanes3<W>,
+    v: Lanes3<W>,
+    roughness: Lanes<W>,
+) -> Lanes3<W> {
+    let mut acc = Lanes3::splat(Vec3::ZERO);
+    for (i, s) in set.iter().enumerate() {
+        if set.nonspecular[i] {
+            continue;
+        }
+        let (l, cl, lit) = gang_light::<W>(s, base);
+        let m = lit & gang_hemisphere(l, n);
+        if m.none() {
+            continue;
+        }
+        let t = Lanes3::from_fn(|k| {
+            lighting::specular_term(cl.lane(k), l.lane(k), n.lane(k), v.lane(k), roughness.0[k])
+        });
+        acc = Lanes3::select(m, acc + t, acc);
+    }
+    acc
+}
+
+/// `phong(n, v, size)` over the lanes `base..base+W` (the sum of [`phong_at`]).
+pub fn phong_gang<const W: usize>(
+    set: &LightSet,
+    base: usize,
+    n: Lanes3<W>,
+    v: Lanes3<W>,
+    size: Lanes<W>,
+) -> Lanes3<W> {
+    let r = Lanes3::<W>::from_fn(|k| lighting::phong_reflection(n.lane(k), v.lane(k)));
+    let mut acc = Lanes3::splat(Vec3::ZERO);
+    for (i, s) in set.iter().enumerate() {
+        if set.nonspecular[i] {
+            continue;
+        }
+        let (l, cl, lit) = gang_light::<W>(s, base);
+        let m = lit & gang_hemisphere(l, n);
+        if m.none() {
+            continue;
+        }
+        let t = Lanes3::from_fn(|k| {
+            lighting::phong_term_with(cl.lane(k), l.lane(k), r.lane(k), size.0[k])
+        });
+        acc = Lanes3::select(m, acc + t, acc);
     }
     acc
 }
