@@ -5,8 +5,12 @@
 //! `L` is the (unnormalized) direction from the surface toward the light, as inside
 //! `illuminance`; `Cl` is the light's colour; `N` and `V` (from the surface toward the viewer,
 //! normally `-normalize(I)`) are unit vectors.
+//!
+//! Powers use the runtime's branch-free [`pow`] (not libm's), so a gang of these terms
+//! vectorizes.
 
 use crate::ops::geometry::{normalize, reflect};
+use crate::ops::math::pow;
 use glam::Vec3;
 
 /// The specular exponent is `SPECULAR_EXPONENT_SCALE / roughness`. 8 is the Aqsis / BMRT
@@ -39,7 +43,7 @@ pub fn diffuse_term(cl: Vec3, l: Vec3, n: Vec3) -> Vec3 {
 #[inline]
 pub fn specularbrdf(l: Vec3, n: Vec3, v: Vec3, roughness: f32) -> f32 {
     let h = normalize(normalize(l) + v);
-    n.dot(h).max(0.0).powf(specular_exponent(roughness))
+    pow(n.dot(h).max(0.0), specular_exponent(roughness))
 }
 
 /// One light's contribution to `specular(N, V, roughness)`: `Cl * specularbrdf(L, N, V,
@@ -60,7 +64,7 @@ pub fn phong_reflection(n: Vec3, v: Vec3) -> Vec3 {
 /// `Cl * pow(max(0, R . normalize(L)), size)`.
 #[inline]
 pub fn phong_term_with(cl: Vec3, l: Vec3, r: Vec3, size: f32) -> Vec3 {
-    cl * r.dot(normalize(l)).max(0.0).powf(size)
+    cl * pow(r.dot(normalize(l)).max(0.0), size)
 }
 
 /// One light's contribution to `phong(N, V, size)`: `Cl * pow(max(0, R . normalize(L)), size)`
