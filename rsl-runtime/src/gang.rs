@@ -116,7 +116,7 @@ impl<const W: usize> Lanes<W> {
     }
 
     /// Stores the lanes set in `m` to `dst[base..]` (lanes past its end are dropped).
-    #[inline]
+    #[inline(always)]
     pub fn store(self, dst: &mut [f32], base: usize, m: Mask<W>) {
         if let Some(d) = dst.get_mut(base..base + W) {
             for l in 0..W {
@@ -124,6 +124,13 @@ impl<const W: usize> Lanes<W> {
             }
             return;
         }
+        self.store_tail(dst, base, m);
+    }
+
+    /// [`Lanes::store`] for a gang that runs past the end of `dst` (out of line: it is rare).
+    #[cold]
+    #[inline(never)]
+    fn store_tail(self, dst: &mut [f32], base: usize, m: Mask<W>) {
         for l in 0..W {
             if m.0[l] {
                 if let Some(d) = dst.get_mut(base + l) {
@@ -180,7 +187,7 @@ impl<const W: usize> Lanes3<W> {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     pub fn store(self, dst: &mut Triples, base: usize, m: Mask<W>) {
         Lanes(self.x).store(&mut dst.x, base, m);
         Lanes(self.y).store(&mut dst.y, base, m);
