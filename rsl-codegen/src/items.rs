@@ -453,7 +453,15 @@ pub(crate) fn entry(cx: &UnitCx, tname: &Ident, body_ts: TokenStream) -> Result<
     let path =
         if cx.kind == ShaderKind::Light { quote!(rt::light::#tr) } else { quote!(rt::shader::#tr) };
     let with_params = if cx.kind == ShaderKind::Light {
+        let fields = match crate::grid_reads::optional_fields_read(&body_ts) {
+            Some(f) => quote!(::std::option::Option::Some(&[#(#f),*])),
+            None => quote!(::std::option::Option::None),
+        };
         quote!(
+            fn grid_fields(&self) -> ::std::option::Option<&'static [&'static str]> {
+                #fields
+            }
+
             fn with_params(
                 &self,
                 overrides: &[(::std::string::String, rt::value::Value)],

@@ -46,6 +46,7 @@ mod control;
 mod em;
 mod error;
 mod expr;
+mod grid_reads;
 mod items;
 mod lights;
 mod locate;

@@ -19,6 +19,14 @@ pub trait LightShader: Shader {
 
     /// A copy with some parameters replaced, for `illuminance(..., "send:light:NAME", value)`.
     fn with_params(&self, overrides: &[(String, Value)]) -> Box<dyn LightShader>;
+
+    /// Which of the surface's optional fields (`"n"`, `"ng"`, `"dpdu"`, `"dpdv"`, `"s"`, `"t"`)
+    /// the light's code reads; its grid copies only those (Ps, P, u, v, du, dv and the
+    /// uniforms are always there). `None`, the default, copies them all. Generated lights
+    /// give the list their code reads.
+    fn grid_fields(&self) -> Option<&'static [&'static str]> {
+        None
+    }
 }
 
 /// Where a light evaluation shines.
@@ -156,7 +164,7 @@ pub(crate) fn evaluate_lights(
 ) -> Vec<LightSample> {
     let mut out = Vec::with_capacity(lights.len());
     for (index, inst) in lights.iter().enumerate() {
-        let mut g = light_grid(surface, ps, inst.shader_space);
+        let mut g = light_grid(surface, ps, inst.shader_space, inst.shader.grid_fields());
         let saved_space = ctx.shader_space;
         ctx.shader_space = inst.shader_space;
         let (emission, mut outputs) = if overrides.is_empty() {
@@ -186,19 +194,23 @@ pub(crate) fn evaluate_lights(
 /// its shader space), Cl = Ol = L = 0 to start, and the surface's geometry (N, Ng, dPdu, dPdv,
 /// u, v, du, dv, s, t) and uniforms. The globals a light shader cannot read (Cs, Os, I, Ci,
 /// Oi, dPdtime: see the checker's light globals) are left empty rather than copied (a load
-/// from them would give 0), and no output parameters of the surface come along.
-fn light_grid(surface: &Grid, ps: &Triples, shader_space: Mat4) -> Grid {
+/// from them would give 0), as are the optional fields the light does not read (`fields`, see
+/// [`LightShader::grid_fields`]); no output parameters of the surface come along.
+fn light_grid(surface: &Grid, ps: &Triples, shader_space: Mat4, fields: Option<&[&str]>) -> Grid {
     let n = surface.len();
+    let wants = |f: &str| fields.is_none_or(|l| l.contains(&f));
+    let t = |f: &str, src: &Triples| if wants(f) { src.clone() } else { Triples::default() };
+    let c = |f: &str, src: &Vec<f32>| if wants(f) { src.clone() } else { Vec::new() };
     let origin = shader_space.project_point3(Vec3::ZERO);
     Grid {
         nu: surface.nu,
         nv: surface.nv,
         p: Triples::splat(n, origin),
-        n: surface.n.clone(),
-        ng: surface.ng.clone(),
+        n: t("n", &surface.n),
+        ng: t("ng", &surface.ng),
         i: Triples::default(),
-        dpdu: surface.dpdu.clone(),
-        dpdv: surface.dpdv.clone(),
+        dpdu: t("dpdu", &surface.dpdu),
+        dpdv: t("dpdv", &surface.dpdv),
         dpdtime: Triples::default(),
         cs: Triples::default(),
         os: Triples::default(),
@@ -208,8 +220,8 @@ fn light_grid(surface: &Grid, ps: &Triples, shader_space: Mat4) -> Grid {
         l: Triples::splat(n, Vec3::ZERO),
         cl: Triples::splat(n, Vec3::ZERO),
         ol: Triples::splat(n, Vec3::ZERO),
-        s: surface.s.clone(),
-        t: surface.t.clone(),
+        s: c("s", &surface.s),
+        t: c("t", &surface.t),
         u: surface.u.clone(),
         v: surface.v.clone(),
         du: surface.du.clone(),
@@ -238,6 +250,24 @@ mod tests {
 
     fn cats(list: &str) -> Vec<String> {
         split_categories(list)
+    }
+
+    #[test]
+    fn a_light_grid_copies_what_the_light_reads() {
+        let mut surface = Grid::test_grid(3, 2);
+        surface.outputs.push(("x".into(), Value::Float(1.0)));
+        let ps = Triples::splat(6, Vec3::new(1.0, 2.0, 3.0));
+        let at = Mat4::from_translation(Vec3::new(0.0, 0.0, 5.0));
+        let g = light_grid(&surface, &ps, at, Some(&["n", "t"]));
+        assert_eq!((g.n.clone(), g.t.clone()), (surface.n.clone(), surface.t.clone()));
+        assert!(g.ng.is_empty() && g.dpdu.is_empty() && g.dpdv.is_empty() && g.s.is_empty());
+        // always there: Ps, P at the light, u, v, du, dv, and no surface outputs
+        assert_eq!(g.ps, ps);
+        assert_eq!(g.p.get(4), Vec3::new(0.0, 0.0, 5.0));
+        assert_eq!((g.u.clone(), g.dv.clone()), (surface.u.clone(), surface.dv.clone()));
+        assert!(g.outputs.is_empty() && g.cs.is_empty() && g.i.is_empty());
+        let all = light_grid(&surface, &ps, at, None);
+        assert_eq!((all.ng, all.s, all.dpdv), (surface.ng, surface.s, surface.dpdv));
     }
 
     #[test]

@@ -267,6 +267,9 @@ impl ::rsl_runtime::light::LightShader for Sun {
         );
         ::rsl_runtime::light::Emission::Lit(__lit)
     }
+    fn grid_fields(&self) -> ::std::option::Option<&'static [&'static str]> {
+        ::std::option::Option::Some(&[])
+    }
     fn with_params(
         &self,
         overrides: &[(::std::string::String, ::rsl_runtime::value::Value)],

@@ -1,0 +1,86 @@
+//! Which optional grid fields a generated light reads, found in its generated code, so a light
+//! grid copies only those from the surface (`rsl_runtime::light::LightShader::grid_fields`).
+
+use proc_macro2::{TokenStream, TokenTree};
+
+/// The fields a light grid has only when the light reads them.
+const OPTIONAL: [&str; 6] = ["n", "ng", "dpdu", "dpdv", "s", "t"];
+
+/// Runtime functions that take the whole grid but read only fields every light grid has (P,
+/// u, v, du, dv, the sizes) or write its outputs.
+const WHOLE_GRID_OK: [&str; 11] = [
+    "grid_seed",
+    "set_output",
+    "du",
+    "dv",
+    "du3",
+    "dv3",
+    "deriv",
+    "deriv3",
+    "calculatenormal",
+    "area",
+    "filterwidth",
+];
+
+/// The optional fields that `body` reads as `g.FIELD`, or `None` when `g` is passed whole to
+/// a function not known to read only the fields every light grid has (then every field is
+/// kept).
+pub(crate) fn optional_fields_read(body: &TokenStream) -> Option<Vec<&'static str>> {
+    let mut found = Vec::new();
+    scan(body.clone(), false, &mut found)
+        .then(|| OPTIONAL.iter().copied().filter(|f| found.iter().any(|x| x == f)).collect())
+}
+
+/// Collects the `g.FIELD` names of `ts`; false when `g` appears other than before a `.`
+/// (unless `whole_ok`: the arguments of a [`WHOLE_GRID_OK`] call).
+fn scan(ts: TokenStream, whole_ok: bool, found: &mut Vec<String>) -> bool {
+    let toks: Vec<TokenTree> = ts.into_iter().collect();
+    for (i, t) in toks.iter().enumerate() {
+        match t {
+            TokenTree::Group(g) => {
+                let call_ok = matches!(i.checked_sub(1).map(|j| &toks[j]),
+                    Some(TokenTree::Ident(f)) if WHOLE_GRID_OK.iter().any(|w| f == w));
+                if !scan(g.stream(), call_ok, found) {
+                    return false;
+                }
+            }
+            TokenTree::Ident(id) if id == "g" => {
+                let after_dot_before = matches!(i.checked_sub(1).map(|j| &toks[j]), Some(TokenTree::Punct(p)) if p.as_char() == '.');
+                if after_dot_before {
+                    continue; // `x.g`: a field named g of something else
+                }
+                match (toks.get(i + 1), toks.get(i + 2)) {
+                    (Some(TokenTree::Punct(p)), Some(TokenTree::Ident(f)))
+                        if p.as_char() == '.' =>
+                    {
+                        found.push(f.to_string());
+                    }
+                    _ if whole_ok => {}
+                    _ => return false,
+                }
+            }
+            _ => {}
+        }
+    }
+    true
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use quote::quote;
+
+    #[test]
+    fn finds_field_reads_and_gives_up_on_a_whole_grid() {
+        let body =
+            quote!(let a = load(&g.ps, b); let c = g.n.x[0] + g.len() as f32; g.cl.x[0] = g.t[1];);
+        assert_eq!(optional_fields_read(&body), Some(vec!["n", "t"]));
+        let other = quote!(let x = y.g; let z = g.ng;);
+        assert_eq!(optional_fields_read(&other), Some(vec!["ng"]));
+        let seed =
+            quote!(let s = rt::exec::grid_seed(g); let d = rt::wide::calculatenormal(&p, g););
+        assert_eq!(optional_fields_read(&seed), Some(vec![]));
+        let unknown = quote!(let s = rt::exec::something(g););
+        assert_eq!(optional_fields_read(&unknown), None);
+    }
+}
