@@ -55,6 +55,7 @@ pub mod crate_emit;
 mod em;
 mod error;
 mod expr;
+mod grid_reads;
 mod items;
 mod lights;
 mod locate;

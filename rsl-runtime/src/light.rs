@@ -19,6 +19,14 @@ pub trait LightShader: Shader {
 
     /// A copy with some parameters replaced, for `illuminance(..., "send:light:NAME", value)`.
     fn with_params(&self, overrides: &[(String, Value)]) -> Box<dyn LightShader>;
+
+    /// Which of the surface's optional fields (`"n"`, `"ng"`, `"dpdu"`, `"dpdv"`, `"s"`, `"t"`)
+    /// the light's code reads; its grid copies only those (Ps, P, u, v, du, dv and the
+    /// uniforms are always there). `None`, the default, copies them all. Generated lights
+    /// give the list their code reads.
+    fn grid_fields(&self) -> Option<&'static [&'static str]> {
+        None
+    }
 }
 
 /// Where a light evaluation shines.
@@ -156,7 +164,7 @@ pub(crate) fn evaluate_lights(
 ) -> Vec<LightSample> {
     let mut out = Vec::with_capacity(lights.len());
     for (index, inst) in lights.iter().enumerate() {
-        let mut g = light_grid(surface, ps, inst.shader_space);
+        let mut g = light_grid(surface, ps, inst.shader_space, inst.shader.grid_fields());
         let saved_space = ctx.shader_space;
         ctx.shader_space = inst.shader_space;
         let (emission, mut outputs) = if overrides.is_empty() {
@@ -175,25 +183,65 @@ pub(crate) fn evaluate_lights(
             }
         }
         ctx.shader_space = saved_space;
-        let n = g.len();
-        let l = Triples::from_fn(n, |k| -g.l.get(k));
+        let mut l = g.l;
+        negate(&mut l);
         out.push(LightSample { light: index, cl: g.cl, ol: g.ol, l, emission, outputs });
     }
     out
 }
 
-/// The grid a light runs on: the surface's grid, with Ps = the shaded points, P = the light's
-/// position (the origin of its shader space), and Cl = Ol = L = 0 to start.
-fn light_grid(surface: &Grid, ps: &Triples, shader_space: Mat4) -> Grid {
+/// The grid a light runs on: Ps = the shaded points, P = the light's position (the origin of
+/// its shader space), Cl = Ol = L = 0 to start, and the surface's geometry (N, Ng, dPdu, dPdv,
+/// u, v, du, dv, s, t) and uniforms. The globals a light shader cannot read (Cs, Os, I, Ci,
+/// Oi, dPdtime: see the checker's light globals) are left empty rather than copied (a load
+/// from them would give 0), as are the optional fields the light does not read (`fields`, see
+/// [`LightShader::grid_fields`]); no output parameters of the surface come along.
+fn light_grid(surface: &Grid, ps: &Triples, shader_space: Mat4, fields: Option<&[&str]>) -> Grid {
     let n = surface.len();
-    let mut g = surface.clone();
+    let wants = |f: &str| fields.is_none_or(|l| l.contains(&f));
+    let t = |f: &str, src: &Triples| if wants(f) { src.clone() } else { Triples::default() };
+    let c = |f: &str, src: &Vec<f32>| if wants(f) { src.clone() } else { Vec::new() };
     let origin = shader_space.project_point3(Vec3::ZERO);
-    g.ps = ps.clone();
-    g.p = Triples::splat(n, origin);
-    g.cl = Triples::splat(n, Vec3::ZERO);
-    g.ol = Triples::splat(n, Vec3::ZERO);
-    g.l = Triples::splat(n, Vec3::ZERO);
-    g
+    Grid {
+        nu: surface.nu,
+        nv: surface.nv,
+        p: Triples::splat(n, origin),
+        n: t("n", &surface.n),
+        ng: t("ng", &surface.ng),
+        i: Triples::default(),
+        dpdu: t("dpdu", &surface.dpdu),
+        dpdv: t("dpdv", &surface.dpdv),
+        dpdtime: Triples::default(),
+        cs: Triples::default(),
+        os: Triples::default(),
+        ci: Triples::default(),
+        oi: Triples::default(),
+        ps: ps.clone(),
+        l: Triples::splat(n, Vec3::ZERO),
+        cl: Triples::splat(n, Vec3::ZERO),
+        ol: Triples::splat(n, Vec3::ZERO),
+        s: c("s", &surface.s),
+        t: c("t", &surface.t),
+        u: surface.u.clone(),
+        v: surface.v.clone(),
+        du: surface.du.clone(),
+        dv: surface.dv.clone(),
+        e: surface.e,
+        time: surface.time,
+        dtime: surface.dtime,
+        alpha: surface.alpha,
+        ncomps: surface.ncomps,
+        outputs: Vec::new(),
+    }
+}
+
+/// Negates every component in place (the light's L, from the light, becomes the surface's L).
+fn negate(t: &mut Triples) {
+    for c in [&mut t.x, &mut t.y, &mut t.z] {
+        for v in c.iter_mut() {
+            *v = -*v;
+        }
+    }
 }
 
 #[cfg(test)]
@@ -202,6 +250,24 @@ mod tests {
 
     fn cats(list: &str) -> Vec<String> {
         split_categories(list)
+    }
+
+    #[test]
+    fn a_light_grid_copies_what_the_light_reads() {
+        let mut surface = Grid::test_grid(3, 2);
+        surface.outputs.push(("x".into(), Value::Float(1.0)));
+        let ps = Triples::splat(6, Vec3::new(1.0, 2.0, 3.0));
+        let at = Mat4::from_translation(Vec3::new(0.0, 0.0, 5.0));
+        let g = light_grid(&surface, &ps, at, Some(&["n", "t"]));
+        assert_eq!((g.n.clone(), g.t.clone()), (surface.n.clone(), surface.t.clone()));
+        assert!(g.ng.is_empty() && g.dpdu.is_empty() && g.dpdv.is_empty() && g.s.is_empty());
+        // always there: Ps, P at the light, u, v, du, dv, and no surface outputs
+        assert_eq!(g.ps, ps);
+        assert_eq!(g.p.get(4), Vec3::new(0.0, 0.0, 5.0));
+        assert_eq!((g.u.clone(), g.dv.clone()), (surface.u.clone(), surface.dv.clone()));
+        assert!(g.outputs.is_empty() && g.cs.is_empty() && g.i.is_empty());
+        let all = light_grid(&surface, &ps, at, None);
+        assert_eq!((all.ng, all.s, all.dpdv), (surface.ng, surface.s, surface.dpdv));
     }
 
     #[test]
