@@ -31,11 +31,22 @@ fn sanitize(s: &str) -> String {
     out
 }
 
-/// A field of the parameter struct for the RSL parameter `name`: the name itself, or with a
-/// trailing `_` when it is a Rust keyword or starts like a generated name.
-pub(crate) fn field(name: &str) -> Ident {
+/// `name` made a Rust identifier: sanitized, with a trailing `_` when it is a Rust keyword
+/// (`match` -> `match_`; `r#` names would read badly in paths users type).
+fn unkeyword(name: &str) -> String {
     let s = sanitize(name);
-    if KEYWORDS.contains(&s.as_str()) { ident(&format!("{s}_")) } else { ident(&s) }
+    if KEYWORDS.contains(&s.as_str()) { format!("{s}_") } else { s }
+}
+
+/// A field of the parameter struct for the RSL parameter `name`: the name itself, or with a
+/// trailing `_` when it is a Rust keyword.
+pub(crate) fn field(name: &str) -> Ident {
+    ident(&unkeyword(name))
+}
+
+/// The module a build or a generated crate names after an RSL shader.
+pub(crate) fn module_name(shader: &str) -> String {
+    unkeyword(shader)
 }
 
 /// The Rust local holding variable number `id` (its RSL name kept for reading).

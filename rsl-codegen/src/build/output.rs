@@ -19,20 +19,7 @@ pub(crate) fn write_if_changed(path: &Path, content: &str) -> io::Result<bool> {
     Ok(true)
 }
 
-/// A Rust identifier for a module named after an RSL shader: RSL names are `[A-Za-z_][A-Za-z0-9_]*`
-/// already; Rust keywords get a raw-identifier-free suffix (`type` -> `type_`), since `r#` names
-/// read badly in paths users type.
-pub fn module_name(rsl_name: &str) -> String {
-    const KEYWORDS: &[&str] = &[
-        "as", "async", "await", "break", "const", "continue", "crate", "dyn", "else", "enum",
-        "extern", "false", "fn", "for", "gen", "if", "impl", "in", "let", "loop", "match", "mod",
-        "move", "mut", "pub", "ref", "return", "self", "Self", "static", "struct", "super",
-        "trait", "true", "try", "type", "unsafe", "use", "where", "while", "abstract", "become",
-        "box", "do", "final", "macro", "override", "priv", "typeof", "unsized", "virtual", "yield",
-        "union",
-    ];
-    if KEYWORDS.contains(&rsl_name) { format!("{rsl_name}_") } else { rsl_name.to_string() }
-}
+pub(crate) use crate::names::module_name;
 
 #[cfg(test)]
 mod tests {
