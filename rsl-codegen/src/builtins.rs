@@ -716,6 +716,9 @@ impl Em<'_, '_> {
             "option" => quote!(option),
             _ => quote!(renderer_info),
         };
+        if let Type::Array(..) = ty {
+            return self.query_array(name, &method, &key, out, ty, span);
+        }
         let (conv, shape) = match Shape::of(ty) {
             Some(Shape::F) => (quote!(rt::exec::value_float(&__v, 0)), Shape::F),
             Some(Shape::T) => (quote!(rt::exec::value_triple(&__v, 0)), Shape::T),
@@ -735,6 +738,46 @@ impl Em<'_, '_> {
             em.write_out(out, v, span)
         })?;
         self.push(quote!(let #ok: f32 = match &#got { Some(__x) => { #inner 1.0 } None => 0.0 };));
+        Ok(Val::uniform(quote!(#ok), Shape::F))
+    }
+
+    /// attribute(), option(), rendererinfo() into a uniform array of fixed length `n`: the
+    /// value must be an array of the same element type and exactly `n` elements.
+    fn query_array(
+        &mut self,
+        name: &str,
+        method: &TokenStream,
+        key: &TokenStream,
+        out: &Arg,
+        ty: Type,
+        span: Span,
+    ) -> Result<Val> {
+        let refuse = || EmitError::unsupported(format!("{name}() into a value of type {ty}"), span);
+        let Arg::Out(Place::Var(var)) = out else { return Err(refuse()) };
+        let (shape, len) = crate::arrays::array_of(ty).ok_or_else(refuse)?;
+        let rsl_frontend::sema::types::ArrayLen::Fixed(n) = len else { return Err(refuse()) };
+        if self.cx.is_varying_var(*var) || !self.at_base() {
+            return Err(EmitError::unsupported(
+                format!("{name}() into a varying array or under varying control"),
+                span,
+            ));
+        }
+        let n = proc_macro2::Literal::usize_unsuffixed(n as usize);
+        let conv = match shape {
+            Shape::F => quote!(rt::exec::value_floats(&__v, #n)),
+            Shape::T => quote!(rt::exec::value_triples(&__v, #n)),
+            Shape::S => quote!(rt::exec::value_strings(&__v, #n)),
+            Shape::M => quote!(rt::exec::value_matrices(&__v, #n)),
+            Shape::B | Shape::Void => return Err(refuse()),
+        };
+        let local = crate::names::local(var.0, &self.cx.var(*var)?.name);
+        let ok = self.fresh("ok");
+        self.push(quote!(
+            let #ok: f32 = match ctx.services.#method(#key).and_then(|__v| #conv) {
+                Some(__x) => { #local = __x; 1.0 }
+                None => 0.0,
+            };
+        ));
         Ok(Val::uniform(quote!(#ok), Shape::F))
     }
 

@@ -178,6 +178,39 @@ pub fn value_matrix(v: &Value) -> Option<Mat4> {
     }
 }
 
+/// A message-passing value as a uniform float array of exactly `n` elements (a variable
+/// declared `float v[n]`); `None` when the value is not a float array of that length.
+pub fn value_floats(v: &Value, n: usize) -> Option<Vec<f32>> {
+    match v {
+        Value::FloatArray(a) if a.len() == n => Some(a.clone()),
+        _ => None,
+    }
+}
+
+/// A message-passing value as a uniform triple array of exactly `n` elements.
+pub fn value_triples(v: &Value, n: usize) -> Option<Vec<Vec3>> {
+    match v {
+        Value::TripleArray(a) if a.len() == n => Some(a.clone()),
+        _ => None,
+    }
+}
+
+/// A message-passing value as a uniform string array of exactly `n` elements.
+pub fn value_strings(v: &Value, n: usize) -> Option<Vec<String>> {
+    match v {
+        Value::StringArray(a) if a.len() == n => Some(a.clone()),
+        _ => None,
+    }
+}
+
+/// A message-passing value as a uniform matrix array of exactly `n` elements.
+pub fn value_matrices(v: &Value, n: usize) -> Option<Vec<Mat4>> {
+    match v {
+        Value::MatrixArray(a) if a.len() == n => Some(a.clone()),
+        _ => None,
+    }
+}
+
 /// Whether a message-passing value is uniform (so it can go into a uniform variable).
 pub fn value_is_uniform(v: &Value) -> bool {
     !matches!(v, Value::VaryingFloat(_) | Value::VaryingTriple(_))
