@@ -100,8 +100,9 @@ pub(crate) struct Em<'c, 'a> {
     pub regions: Vec<RegionFrame>,
     /// Inside an illuminance body: the current light sample.
     pub light: Option<Ident>,
-    /// Light sets this segment evaluates before its loop: (grid field of the position, name).
-    pub lightsets: Vec<(&'static str, Ident)>,
+    /// Light sets this segment evaluates before its loop: (grid field of the position, whether
+    /// the light cache is refreshed first, name).
+    pub lightsets: Vec<(&'static str, bool, Ident)>,
     /// Statements emitted so far in the current block.
     pub out: Vec<TokenStream>,
     counter: u32,

@@ -14,13 +14,17 @@ use crate::shape::Shape;
 
 impl Em<'_, '_> {
     /// The light set evaluated at the grid's own varying global `field` (before the fused
-    /// loop; one per segment and field).
-    fn lightset_at_field(&mut self, field: &'static str) -> Ident {
-        if let Some((_, id)) = self.lightsets.iter().find(|(f, _)| *f == field) {
-            return id.clone();
+    /// loop; one per segment and field). With `refresh` (`"lightcache", "refresh"`) the light
+    /// cache is cleared and the lights run again for a set of its own, in source order with
+    /// the segment's other sets.
+    fn lightset_at_field(&mut self, field: &'static str, refresh: bool) -> Ident {
+        if !refresh {
+            if let Some((_, _, id)) = self.lightsets.iter().find(|(f, _, _)| *f == field) {
+                return id.clone();
+            }
         }
         let id = self.fresh("ls");
-        self.lightsets.push((field, id.clone()));
+        self.lightsets.push((field, refresh, id.clone()));
         id
     }
 
@@ -41,7 +45,7 @@ impl Em<'_, '_> {
     /// The light set the lighting shadeops use: at P.
     fn lightset_p(&mut self, span: Span) -> Result<Ident> {
         if self.mode == Mode::Gang {
-            return Ok(self.lightset_at_field("p"));
+            return Ok(self.lightset_at_field("p", false));
         }
         if self.mode != Mode::Grid {
             return Err(EmitError::internal("lighting in uniform code"));
@@ -154,13 +158,7 @@ impl Em<'_, '_> {
                 _ => None,
             }
             .ok_or_else(|| EmitError::internal("illuminance position in a fused loop"))?;
-            if il.refresh {
-                return Err(EmitError::unsupported(
-                    "\"lightcache\", \"refresh\" in a fused loop",
-                    span,
-                ));
-            }
-            self.lightset_at_field(field)
+            self.lightset_at_field(field, il.refresh)
         } else {
             let pos = self.expr(il.position)?;
             let pos = self.vary(pos, span)?;

@@ -265,9 +265,10 @@ fn segment(cx: &UnitCx, body: &Body, seg: &Seg) -> Result<TokenStream> {
     let lightsets: Vec<TokenStream> = em
         .lightsets
         .iter()
-        .map(|(field, id)| {
+        .map(|(field, refresh, id)| {
             let f = names::ident(field);
-            quote!(let #id = rt::illum::LightSet::new(ctx.light_samples(g, &g.#f, &[]));)
+            let refresh = if *refresh { quote!(ctx.refresh_lights();) } else { quote!() };
+            quote!(#refresh let #id = rt::illum::LightSet::new(ctx.light_samples(g, &g.#f, &[]));)
         })
         .collect();
     if mode == Mode::Grid {
