@@ -353,6 +353,54 @@ impl<'c, 'a> Em<'c, 'a> {
     }
 }
 
+/// The refusal for a varying variable of a shape that has no varying form (string, matrix):
+/// names the variable, since the lowering made it varying (it could not prove it uniform,
+/// e.g. because it is written under varying control such as an illuminance body), and points
+/// at its first assignment in the unit's main body when there is one (else at `span`).
+pub(crate) fn unsupported_varying_var(
+    cx: &crate::unit::UnitCx,
+    id: rsl_frontend::ir::VarId,
+    shape: Shape,
+    span: Span,
+) -> EmitError {
+    let Ok(var) = cx.var(id) else { return unsupported_varying(shape, span) };
+    let what = match shape {
+        Shape::M => "matrix",
+        Shape::S => "string",
+        _ => return unsupported_varying(shape, span),
+    };
+    let array = if var.ty.is_array() { " array" } else { "" };
+    let name = match var.role {
+        rsl_frontend::ir::VarRole::Temp => format!("a temporary {what}{array}"),
+        _ => format!("the {what}{array} variable `{}`", var.name),
+    };
+    let at = cx.unit.main.as_ref().and_then(|b| first_write(&b.block, id)).unwrap_or(span);
+    EmitError::unsupported(
+        format!(
+            "varying {what} values ({name} is varying: the lowering could not prove it \
+             uniform, as it is written under varying control or from a varying value)"
+        ),
+        at,
+    )
+}
+
+/// The span of the first assignment to `id` in `block` (nested blocks included).
+fn first_write(block: &rsl_frontend::ir::Block, id: rsl_frontend::ir::VarId) -> Option<Span> {
+    use rsl_frontend::ir::{Place, Stmt};
+    block.stmts.iter().find_map(|s| match s {
+        Stmt::Assign { place: Place::Var(v) | Place::Element(v, _), span, .. } if *v == id => {
+            Some(*span)
+        }
+        Stmt::If { then, else_, .. } => first_write(then, id).or_else(|| first_write(else_, id)),
+        Stmt::Loop { body, step, .. } => first_write(body, id).or_else(|| first_write(step, id)),
+        Stmt::Region(b) | Stmt::Illuminate { body: b, .. } | Stmt::Solar { body: b, .. } => {
+            first_write(b, id)
+        }
+        Stmt::Illuminance(il) => first_write(&il.body, id),
+        _ => None,
+    })
+}
+
 pub(crate) fn unsupported_varying(shape: Shape, span: Span) -> EmitError {
     let what = match shape {
         Shape::M => "varying matrix values",

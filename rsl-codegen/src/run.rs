@@ -155,7 +155,7 @@ fn prelude(cx: &UnitCx, segs: &[Seg]) -> Result<Vec<TokenStream>> {
                     }
                     (_, Shape::F) => quote!(::std::vec![0.0f32; __n]),
                     (_, Shape::T) => quote!(rt::grid::Triples::splat(__n, rt::glam::Vec3::ZERO)),
-                    (_, s) => return Err(crate::em::unsupported_varying(s, span)),
+                    (_, s) => return Err(crate::em::unsupported_varying_var(cx, id, s, span)),
                 };
                 out.push(quote!(let mut #arr = #init;));
             }
@@ -203,6 +203,19 @@ fn segment(cx: &UnitCx, body: &Body, seg: &Seg) -> Result<TokenStream> {
         SegKind::Gang => Mode::Gang,
         SegKind::Grid => Mode::Grid,
     };
+    if mode != Mode::Uniform {
+        // Strings and matrices have no varying form: name the variable before any of its uses
+        // fails with a vaguer message.
+        for id in seg.uses.all() {
+            let ty = cx.var(id)?.ty;
+            let shape = crate::arrays::array_of(ty).map(|(s, _)| s).or_else(|| Shape::of(ty));
+            if let Some(s @ (Shape::S | Shape::M)) = shape {
+                if cx.is_varying_var(id) {
+                    return Err(crate::em::unsupported_varying_var(cx, id, s, span));
+                }
+            }
+        }
+    }
     let mut em = Em::new(cx, body, mode);
     em.seg_vars = seg.uses.all().collect();
     for s in &seg.stmts {
@@ -227,6 +240,9 @@ fn segment(cx: &UnitCx, body: &Body, seg: &Seg) -> Result<TokenStream> {
             _ => continue,
         }
         if let Some((shape, len)) = crate::arrays::array_of(var.ty) {
+            if matches!(shape, Shape::S | Shape::M) {
+                return Err(crate::em::unsupported_varying_var(cx, id, shape, span));
+            }
             let n = crate::arrays::fixed_len(len, span)?;
             let ty = em.vty(shape, span)?;
             let z = em.vzero(shape, span)?;
@@ -238,6 +254,9 @@ fn segment(cx: &UnitCx, body: &Body, seg: &Seg) -> Result<TokenStream> {
             continue;
         }
         let shape = var_shape(cx, id, span)?;
+        if matches!(shape, Shape::S | Shape::M) {
+            return Err(crate::em::unsupported_varying_var(cx, id, shape, span));
+        }
         let ty = em.vty(shape, span)?;
         let src = backing(cx, id)?;
         let load = match (cx.store[id.0 as usize], &src, mode) {
