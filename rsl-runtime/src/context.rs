@@ -115,7 +115,7 @@ impl<'a> ShadeCtx<'a> {
         }
         let lights = self.lights;
         let samples = Arc::new(light::evaluate_lights(lights, surface, ps, overrides, self));
-        self.cache.insert(ps.clone(), overrides.to_vec(), samples.clone());
+        self.cache.insert(crate::pool::copy3(ps), overrides.to_vec(), samples.clone());
         samples
     }
 

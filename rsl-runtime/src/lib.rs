@@ -25,6 +25,7 @@ pub mod info;
 pub mod light;
 pub mod ops;
 pub mod params;
+mod pool;
 pub mod registry;
 pub mod results;
 pub mod services;

@@ -7,6 +7,7 @@ use glam::{Mat4, Vec3};
 
 use crate::context::ShadeCtx;
 use crate::grid::{Grid, Triples};
+use crate::pool;
 use crate::shader::Shader;
 use crate::value::Value;
 
@@ -121,6 +122,12 @@ pub struct LightCache {
     entries: Vec<CacheEntry>,
 }
 
+impl Drop for LightCache {
+    fn drop(&mut self) {
+        self.clear();
+    }
+}
+
 struct CacheEntry {
     ps: Triples,
     overrides: Vec<(String, Value)>,
@@ -129,7 +136,17 @@ struct CacheEntry {
 
 impl LightCache {
     pub fn clear(&mut self) {
-        self.entries.clear();
+        for e in self.entries.drain(..) {
+            pool::give3(e.ps);
+            // The samples' buffers go back too when nothing else holds them any more.
+            if let Ok(samples) = Arc::try_unwrap(e.samples) {
+                for s in samples {
+                    pool::give3(s.l);
+                    pool::give3(s.cl);
+                    pool::give3(s.ol);
+                }
+            }
+        }
     }
 
     pub(crate) fn find(
@@ -183,9 +200,11 @@ pub(crate) fn evaluate_lights(
             }
         }
         ctx.shader_space = saved_space;
-        let mut l = g.l;
+        let mut l = std::mem::take(&mut g.l);
         negate(&mut l);
-        out.push(LightSample { light: index, cl: g.cl, ol: g.ol, l, emission, outputs });
+        let (cl, ol) = (std::mem::take(&mut g.cl), std::mem::take(&mut g.ol));
+        recycle(g);
+        out.push(LightSample { light: index, cl, ol, l, emission, outputs });
     }
     out
 }
@@ -199,13 +218,13 @@ pub(crate) fn evaluate_lights(
 fn light_grid(surface: &Grid, ps: &Triples, shader_space: Mat4, fields: Option<&[&str]>) -> Grid {
     let n = surface.len();
     let wants = |f: &str| fields.is_none_or(|l| l.contains(&f));
-    let t = |f: &str, src: &Triples| if wants(f) { src.clone() } else { Triples::default() };
-    let c = |f: &str, src: &Vec<f32>| if wants(f) { src.clone() } else { Vec::new() };
+    let t = |f: &str, src: &Triples| if wants(f) { pool::copy3(src) } else { Triples::default() };
+    let c = |f: &str, src: &Vec<f32>| if wants(f) { pool::copy(src) } else { Vec::new() };
     let origin = shader_space.project_point3(Vec3::ZERO);
     Grid {
         nu: surface.nu,
         nv: surface.nv,
-        p: Triples::splat(n, origin),
+        p: pool::splat(n, origin),
         n: t("n", &surface.n),
         ng: t("ng", &surface.ng),
         i: Triples::default(),
@@ -216,22 +235,35 @@ fn light_grid(surface: &Grid, ps: &Triples, shader_space: Mat4, fields: Option<&
         os: Triples::default(),
         ci: Triples::default(),
         oi: Triples::default(),
-        ps: ps.clone(),
-        l: Triples::splat(n, Vec3::ZERO),
-        cl: Triples::splat(n, Vec3::ZERO),
-        ol: Triples::splat(n, Vec3::ZERO),
+        ps: pool::copy3(ps),
+        l: pool::splat(n, Vec3::ZERO),
+        cl: pool::splat(n, Vec3::ZERO),
+        ol: pool::splat(n, Vec3::ZERO),
         s: c("s", &surface.s),
         t: c("t", &surface.t),
-        u: surface.u.clone(),
-        v: surface.v.clone(),
-        du: surface.du.clone(),
-        dv: surface.dv.clone(),
+        u: pool::copy(&surface.u),
+        v: pool::copy(&surface.v),
+        du: pool::copy(&surface.du),
+        dv: pool::copy(&surface.dv),
         e: surface.e,
         time: surface.time,
         dtime: surface.dtime,
         alpha: surface.alpha,
         ncomps: surface.ncomps,
         outputs: Vec::new(),
+    }
+}
+
+/// Gives the buffers of a light grid that has run back to the pool.
+fn recycle(g: Grid) {
+    for t in [g.p, g.n, g.ng, g.i, g.dpdu, g.dpdv, g.dpdtime, g.cs, g.os, g.ci, g.oi, g.ps] {
+        pool::give3(t);
+    }
+    for t in [g.l, g.cl, g.ol] {
+        pool::give3(t);
+    }
+    for v in [g.s, g.t, g.u, g.v, g.du, g.dv] {
+        pool::give(v);
     }
 }
 
