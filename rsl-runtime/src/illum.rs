@@ -217,6 +217,8 @@ pub fn specular_gang<const W: usize>(
     roughness: Lanes<W>,
 ) -> Lanes3<W> {
     let mut acc = Lanes3::splat(Vec3::ZERO);
+    // The exponent depends on the point only: once per gang, not once per light.
+    let exponent = roughness.map(lighting::specular_exponent);
     for (i, s) in set.iter().enumerate() {
         if set.nonspecular[i] {
             continue;
@@ -227,7 +229,7 @@ pub fn specular_gang<const W: usize>(
             continue;
         }
         let t = Lanes3::from_fn(|k| {
-            lighting::specular_term(cl.lane(k), l.lane(k), n.lane(k), v.lane(k), roughness.0[k])
+            cl.lane(k) * lighting::specular_with(l.lane(k), n.lane(k), v.lane(k), exponent.0[k])
         });
         acc = Lanes3::select(m, acc + t, acc);
     }
@@ -264,6 +266,51 @@ pub fn phong_gang<const W: usize>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::grid::Triples;
+
+    /// A light whose L over 8 points is `l`, Cl = (1, 0.5, 0.25), lit everywhere.
+    fn sample(l: &[Vec3]) -> LightSample {
+        let n = l.len();
+        LightSample {
+            light: 0,
+            cl: Triples::splat(n, Vec3::new(1.0, 0.5, 0.25)),
+            ol: Triples::splat(n, Vec3::ZERO),
+            l: Triples::from_fn(n, |k| l[k]),
+            emission: Emission::Lit(vec![true; n]),
+            outputs: Vec::new(),
+        }
+    }
+
+    #[test]
+    fn specular_gang_gives_the_per_point_values_bit_for_bit() {
+        let l = [
+            Vec3::new(0.3, -0.2, 1.0),
+            Vec3::ZERO,
+            Vec3::new(0.0, 0.0, -2.0),
+            Vec3::new(1.0, 0.0, 0.0),
+            Vec3::new(-0.7, 0.4, 0.2),
+            Vec3::new(3.0, 5.0, 7.0),
+            Vec3::new(0.0, 1e-3, 1e-3),
+            Vec3::new(-1.0, -1.0, 0.5),
+        ];
+        let set = LightSet::new(Arc::new(vec![sample(&l), sample(&[Vec3::Y; 8])]));
+        let n = Lanes3::<8>::from_fn(|k| Vec3::new(0.1 * k as f32, 0.2, 1.0));
+        let v = Lanes3::<8>::from_fn(|k| Vec3::new(0.0, -0.1 * k as f32, 1.0).normalize());
+        let r = Lanes::<8>::from_fn(|k| [0.1, 0.0, -1.0, 0.5, 0.25, 0.05, 0.3, 0.1][k]);
+        let gang = specular_gang(&set, 0, n, v, r);
+        for k in 0..8 {
+            let one = specular_at(&set, k, n.lane(k), v.lane(k), r.0[k]);
+            let g = gang.lane(k);
+            assert_eq!(
+                (g.x.to_bits(), g.y.to_bits(), g.z.to_bits()),
+                (one.x.to_bits(), one.y.to_bits(), one.z.to_bits()),
+                "lane {k}"
+            );
+        }
+        // Lane 2's first light is behind the surface: only the second (L = Y) counts there,
+        // and with V = Z, N nearly Z, roughness 1e-6 (raised from -1) its highlight is 0.
+        assert_eq!(gang.lane(2), Vec3::ZERO);
+    }
 
     #[test]
     fn cone_test_uses_the_half_angle() {

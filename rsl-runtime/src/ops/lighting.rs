@@ -42,8 +42,15 @@ pub fn diffuse_term(cl: Vec3, l: Vec3, n: Vec3) -> Vec3 {
 /// `illuminance` L may be passed. `L + V = 0` gives `H = 0` and so 0.
 #[inline]
 pub fn specularbrdf(l: Vec3, n: Vec3, v: Vec3, roughness: f32) -> f32 {
+    specular_with(l, n, v, specular_exponent(roughness))
+}
+
+/// [`specularbrdf`] given the exponent (`specular_exponent(roughness)`), for callers that
+/// compute it once for several lights.
+#[inline]
+pub fn specular_with(l: Vec3, n: Vec3, v: Vec3, exponent: f32) -> f32 {
     let h = normalize(normalize(l) + v);
-    pow(n.dot(h).max(0.0), specular_exponent(roughness))
+    pow(n.dot(h).max(0.0), exponent)
 }
 
 /// One light's contribution to `specular(N, V, roughness)`: `Cl * specularbrdf(L, N, V,
