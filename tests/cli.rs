@@ -136,3 +136,43 @@ fn ir_and_emit_show_the_later_stages() {
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("not supported yet"), "{}", stderr(&o));
 }
+
+#[test]
+fn shade_writes_exr_channels() {
+    use exr::prelude::{FlatSamples, read_all_data_from_file};
+    let dir = std::env::temp_dir().join(format!("rslc-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = dir.join("matte.exr");
+    let o = rslc(&[
+        "shade",
+        "shaders/matte.sl",
+        "--grid",
+        "3x2",
+        "--light",
+        "shaders/ambientlight.sl:intensity=0.25",
+        "--print",
+        "Ci,s",
+        "--format",
+        "exr",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let image = read_all_data_from_file(&out).unwrap();
+    let layer = &image.layer_data[0];
+    assert_eq!((layer.size.0, layer.size.1), (3, 2));
+    let channel = |name: &str| {
+        let c = layer.channel_data.list.iter().find(|c| c.name.eq(name)).unwrap();
+        match &c.sample_data.levels_as_slice()[0] {
+            FlatSamples::F32(v) => v.clone(),
+            other => panic!("{name}: {other:?}"),
+        }
+    };
+    // matte with only an ambient light: Ci = Os * Cs * Ka * ambient = 0.25 everywhere.
+    assert_eq!(channel("Ci.R"), vec![0.25; 6]);
+    assert_eq!(channel("Ci.B"), vec![0.25; 6]);
+    // s = u = i / (W - 1), pixel (i, j) at index j * W + i.
+    assert_eq!(channel("s"), vec![0.0, 0.5, 1.0, 0.0, 0.5, 1.0]);
+    let o = rslc(&["shade", "shaders/matte.sl", "--format", "exr"]);
+    assert_eq!(o.status.code(), Some(2), "exr needs --out");
+}

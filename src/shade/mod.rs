@@ -7,6 +7,7 @@
 
 mod args;
 mod columns;
+mod exr_out;
 pub mod output;
 mod services;
 mod values;
@@ -158,11 +159,12 @@ fn shade(args: &Args, registry: Registry) -> Result<String, Failure> {
     if !args.coshaders.is_empty() {
         return Err(Failure::Shader("--coshader: co-shaders are not supported yet".into()));
     }
-    if args.format != "json" {
-        return Err(Failure::Usage(format!(
-            "--format {}: only json is supported yet",
-            args.format
-        )));
+    match (args.format.as_str(), &args.out) {
+        ("json", _) | ("exr", Some(_)) => {}
+        ("exr", None) => return Err(Failure::Usage("--format exr needs --out PATH".into())),
+        (other, _) => {
+            return Err(Failure::Usage(format!("--format {other}: use json or exr")));
+        }
     }
     let services = spaces(args)?;
     let entry = compiled(registry, &args.file)?;
@@ -204,5 +206,17 @@ fn shade(args: &Args, registry: Registry) -> Result<String, Failure> {
             })?;
         outputs.push((name, col));
     }
-    Ok(json(entry.info.name, entry.info.ty.name(), (w, h), &outputs))
+    match &args.out {
+        Some(path) if args.format == "exr" => {
+            exr_out::write(path, (w, h), &outputs).map_err(Failure::Usage)?;
+            Ok(String::new())
+        }
+        Some(path) => {
+            let text = json(entry.info.name, entry.info.ty.name(), (w, h), &outputs);
+            std::fs::write(path, text)
+                .map_err(|e| Failure::Usage(format!("cannot write `{}`: {e}", path.display())))?;
+            Ok(String::new())
+        }
+        None => Ok(json(entry.info.name, entry.info.ty.name(), (w, h), &outputs)),
+    }
 }
