@@ -12,7 +12,7 @@ use rsl::frontend::sema::{Class, Type};
 
 use super::common::{PreprocessorFlags, print_diagnostics, print_plain_error};
 use super::{EXIT_ERRORS, EXIT_USAGE};
-use rsl::shade::output::{float, string};
+use rsl::shade::output::{float, floats, string};
 
 #[derive(clap::Args)]
 pub(crate) struct Args {
@@ -123,26 +123,8 @@ fn unit_text(unit: &Unit) -> String {
 fn const_json(out: &mut String, c: &Const) {
     match c {
         Const::Float(f) => float(out, *f),
-        Const::Triple(t) => {
-            out.push('[');
-            for (i, x) in t.iter().enumerate() {
-                if i > 0 {
-                    out.push(',');
-                }
-                float(out, *x);
-            }
-            out.push(']');
-        }
-        Const::Matrix(m) => {
-            out.push('[');
-            for (i, x) in m.iter().enumerate() {
-                if i > 0 {
-                    out.push(',');
-                }
-                float(out, *x);
-            }
-            out.push(']');
-        }
+        Const::Triple(t) => floats(out, t),
+        Const::Matrix(m) => floats(out, m),
         Const::String(s) => string(out, s),
         Const::Array(a) => {
             out.push('[');

@@ -42,7 +42,8 @@ pub fn string(out: &mut String, s: &str) {
     out.push('"');
 }
 
-fn floats(out: &mut String, v: &[f32]) {
+/// `[a,b,...]` with each float as [`float`] writes it.
+pub fn floats(out: &mut String, v: &[f32]) {
     out.push('[');
     for (i, f) in v.iter().enumerate() {
         if i > 0 {
