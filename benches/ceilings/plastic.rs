@@ -7,7 +7,6 @@ use rsl_runtime::gang::{Lanes, Lanes3, Mask};
 use rsl_runtime::glam::Vec3;
 use rsl_runtime::grid::Grid;
 use rsl_runtime::ops::lighting::specular_exponent;
-use rsl_runtime::ops::math::pow;
 
 /// plastic's parameters and the two lights (in current space).
 pub struct PlasticLit {
@@ -40,8 +39,7 @@ fn add_light(
     let inside: Mask<W> = l.dot(nf).cmp(Lanes::splat(0.0), |a, b| a >= b);
     let d = cl * ln.dot(nf);
     let h = normalize(ln + v);
-    let ndoth = nf.dot(h).map(|x| x.max(0.0));
-    let s = cl * ndoth.map(|x| pow(x, exponent));
+    let s = cl * nf.dot(h).max(0.0).pow(Lanes::splat(exponent));
     *diff = Lanes3::select(inside, *diff + d, *diff);
     *spec = Lanes3::select(inside, *spec + s, *spec);
 }

@@ -132,7 +132,7 @@ impl Em<'_, '_> {
         self.push(quote!(
             let #m = #exec;
             for __l in #lanes {
-                if #m.0[__l] {
+                if #m.lane(__l) {
                     if let Some(__k) = rt::exec::lane_index(ctx, #site, true, #il, #n) { #write; }
                 }
             }

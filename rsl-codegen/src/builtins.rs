@@ -72,6 +72,33 @@ impl Em<'_, '_> {
         self.map(shape, vals, span, |a| quote!(#f(#(#a),*)))
     }
 
+    /// A shadeop with a whole-gang form in `rt::gang_ops` (`name`): in a fused loop with a
+    /// varying argument, one call over the gang (uniform arguments spread over the lanes), which
+    /// vectorizes; elsewhere the per-point form `f`, lane by lane. Both give the same bits.
+    fn call_gang(
+        &mut self,
+        shape: Shape,
+        vals: &[Val],
+        span: Span,
+        f: TokenStream,
+        name: &str,
+    ) -> Result<Val> {
+        let whole_gang = self.mode == Mode::Gang
+            && vals.iter().any(|v| v.vary)
+            && vals.iter().all(|v| matches!(v.shape, Shape::F | Shape::T));
+        if !whole_gang {
+            return self.call(shape, vals, span, f);
+        }
+        let mut spread = Vec::new();
+        for v in vals {
+            let ts = if v.vary { v.ts.clone() } else { self.splat(v, span)? };
+            spread.push(Val::new(ts, v.shape, true));
+        }
+        let ids = self.bind(&spread);
+        let g = crate::names::ident(name);
+        Ok(Val::new(quote!(rt::gang_ops::#g(#(#ids),*)), shape, true))
+    }
+
     /// A shadeop returning `(value, Option<error>)`.
     fn call_checked(
         &mut self,
@@ -319,9 +346,15 @@ impl Em<'_, '_> {
             }
             "normalize" => {
                 let vals = self.arg_vals(args, span)?;
-                self.call(Shape::T, &vals, span, quote!(rt::ops::geometry::normalize))
+                let f = quote!(rt::ops::geometry::normalize);
+                self.call_gang(Shape::T, &vals, span, f, name)
             }
-            "length" | "distance" | "ptlined" | "reflect" | "refract" => {
+            "length" | "distance" | "reflect" => {
+                let vals = self.arg_vals(args, span)?;
+                let f = crate::names::ident(name);
+                self.call_gang(rshape, &vals, span, quote!(rt::ops::geometry::#f), name)
+            }
+            "ptlined" | "refract" => {
                 let vals = self.arg_vals(args, span)?;
                 let f = crate::names::ident(name);
                 self.call(rshape, &vals, span, quote!(rt::ops::geometry::#f))
@@ -343,7 +376,8 @@ impl Em<'_, '_> {
                 if vals.len() == 2 {
                     vals.push(self.grid_global("ng", Shape::T, span)?);
                 }
-                self.call(Shape::T, &vals, span, quote!(rt::ops::geometry::faceforward))
+                let f = quote!(rt::ops::geometry::faceforward);
+                self.call_gang(Shape::T, &vals, span, f, name)
             }
             "depth" => {
                 let vals = self.arg_vals(args, span)?;
@@ -700,7 +734,7 @@ impl Em<'_, '_> {
         let m = self.exec().ok_or_else(|| EmitError::internal("no mask"))?;
         let mi = self.fresh("pm");
         let lanes = self.lanes();
-        self.push(quote!(let #mi = #m; for __l in #lanes { if #mi.0[__l] { #call } }));
+        self.push(quote!(let #mi = #m; for __l in #lanes { if #mi.lane(__l) { #call } }));
         Ok(Val::void())
     }
 

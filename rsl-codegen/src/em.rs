@@ -280,7 +280,7 @@ impl<'c, 'a> Em<'c, 'a> {
             (Mode::Grid, Shape::F) => quote!(rt::wide::Wide::select(#m, #a, #b)),
             (Mode::Grid, Shape::T) => quote!(rt::wide::Wide3::select(#m, #a, #b)),
             (_, Shape::B) => {
-                let body = quote!(if __m.0[__l] { __a.0[__l] } else { __b.0[__l] });
+                let body = quote!(if __m.lane(__l) { __a.lane(__l) } else { __b.lane(__l) });
                 let f = self.lanes_fn(Shape::B, body, span)?;
                 quote!({ let (__m, __a, __b) = (#m, #a, #b); #f })
             }
@@ -291,7 +291,7 @@ impl<'c, 'a> Em<'c, 'a> {
     /// How lane `__l` of a bound argument `id` (holding `v`) is read inside a per-lane closure.
     pub(crate) fn lane(&self, id: &Ident, v: &Val) -> TokenStream {
         match (v.vary, v.shape) {
-            (true, Shape::T) => quote!(#id.lane(__l)),
+            (true, Shape::T | Shape::B) => quote!(#id.lane(__l)),
             (true, _) => quote!(#id.0[__l]),
             (false, Shape::S) => quote!(#id.as_str()),
             (false, _) => quote!(#id),
@@ -347,7 +347,7 @@ impl<'c, 'a> Em<'c, 'a> {
             Some(m) => {
                 let id = self.fresh("x");
                 self.push(quote!(let #id = #m;));
-                quote!(#id.0[__l])
+                quote!(#id.lane(__l))
             }
         }
     }

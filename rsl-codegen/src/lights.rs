@@ -88,19 +88,31 @@ impl Em<'_, '_> {
     /// A lighting shadeop in a fused loop: one call over the whole gang (`illum::NAME_gang`),
     /// which runs light by light with lane masks and vectorizes, instead of a per-lane loop
     /// over the lights. Uniform arguments are spread over the lanes.
+    /// `specular` with a uniform roughness calls `specular_gang_uniform`, which works out the
+    /// exponent once.
     fn lighting_gang(&mut self, name: &str, ls: &Ident, vals: &[Val], span: Span) -> Result<Val> {
+        let uniform_last = name == "specular" && vals.last().is_some_and(|v| !v.vary);
         let mut args = Vec::new();
-        for v in vals {
-            args.push(if v.vary { v.ts.clone() } else { self.splat(v, span)? });
+        for (i, v) in vals.iter().enumerate() {
+            let keep = v.vary || (uniform_last && i + 1 == vals.len());
+            args.push(if keep { v.ts.clone() } else { self.splat(v, span)? });
         }
         let ids = self.bind(
             &args
                 .into_iter()
                 .zip(vals)
-                .map(|(ts, v)| Val::new(ts, v.shape, true))
+                .enumerate()
+                .map(|(i, (ts, v))| {
+                    let vary = !(uniform_last && i + 1 == vals.len());
+                    Val::new(ts, v.shape, vary)
+                })
                 .collect::<Vec<_>>(),
         );
-        let f = names::ident(&format!("{name}_gang"));
+        let f = if uniform_last {
+            names::ident("specular_gang_uniform")
+        } else {
+            names::ident(&format!("{name}_gang"))
+        };
         Ok(Val::new(quote!(rt::illum::#f::<GANG_W>(&#ls, __base #(, #ids)*)), Shape::T, true))
     }
 
@@ -267,15 +279,13 @@ impl Em<'_, '_> {
             Some(c) => quote!(#exec & #c),
             None => exec,
         };
-        let p = self.point();
-        let lanes = self.lanes();
+        let mark = match self.mode {
+            Mode::Grid => quote!(#m.mark(&mut __lit);),
+            _ => quote!(#m.mark(&mut __lit, __base);),
+        };
         self.push(quote!(
             let mut #m = #mask;
-            for __l in #lanes {
-                if #m.0[__l] {
-                    if let Some(__x) = __lit.get_mut(#p) { *__x = true; }
-                }
-            }
+            #mark
         ));
         self.frames.push(Frame { ident: m.clone(), base: false });
         let r = (|| {

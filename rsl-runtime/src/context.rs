@@ -114,8 +114,10 @@ impl<'a> ShadeCtx<'a> {
             return hit;
         }
         let lights = self.lights;
-        let samples = Arc::new(light::evaluate_lights(lights, surface, ps, overrides, self));
-        self.cache.insert(crate::pool::copy3(ps), overrides.to_vec(), samples.clone());
+        // One copy of the points: lent to each light grid in turn, then the cache's key.
+        let mut key = crate::pool::copy3(ps);
+        let samples = Arc::new(light::evaluate_lights(lights, surface, &mut key, overrides, self));
+        self.cache.insert(key, overrides.to_vec(), samples.clone());
         samples
     }
 

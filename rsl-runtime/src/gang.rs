@@ -16,6 +16,26 @@ use crate::grid::Triples;
 /// The gang width the code generator uses.
 pub const WIDTH: usize = 8;
 
+/// `[f(0), f(1), ..]`: a plain loop, always inlined, so the closure inlines and the loop
+/// vectorizes (`std::array::from_fn` goes through `try_from_fn`, which LLVM may leave out of
+/// line: 12% of the lit plastic's time was spent in such calls).
+#[inline(always)]
+fn each<T: Copy + Default, const W: usize>(mut f: impl FnMut(usize) -> T) -> [T; W] {
+    let mut out = [T::default(); W];
+    for (l, o) in out.iter_mut().enumerate() {
+        *o = f(l);
+    }
+    out
+}
+
+/// The lanes `base..base+W` of `src` where it is shorter than that: `fill` past its end. Out
+/// of line, so that the loads of whole gangs stay small and vectorize.
+#[cold]
+#[inline(never)]
+fn tail<T: Copy + Default, const W: usize>(src: &[T], base: usize, fill: T) -> [T; W] {
+    each(|l| src.get(base + l).copied().unwrap_or(fill))
+}
+
 /// A varying float over a gang.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Lanes<const W: usize>(pub [f32; W]);
@@ -28,90 +48,164 @@ pub struct Lanes3<const W: usize> {
     pub z: [f32; W],
 }
 
-/// Which lanes of a gang are active.
+/// Which lanes of a gang are active: one 32-bit word per lane, all ones (on) or all zeros
+/// (off), as the vector compare instructions make them, so that a compare, an `&` of masks
+/// and a [`Lanes::select`] are one vector instruction each.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Mask<const W: usize>(pub [bool; W]);
+pub struct Mask<const W: usize>([u32; W]);
+
+/// The word of a lane that is on.
+const ON: u32 = u32::MAX;
+
+
+/// `a` where the mask word `m` is on, `b` where it is off: bit operations, no branch.
+#[inline(always)]
+fn blend(m: u32, a: f32, b: f32) -> f32 {
+    f32::from_bits((a.to_bits() & m) | (b.to_bits() & !m))
+}
 
 impl<const W: usize> Mask<W> {
-    pub const ALL: Mask<W> = Mask([true; W]);
-    pub const NONE: Mask<W> = Mask([false; W]);
+    pub const ALL: Mask<W> = Mask([ON; W]);
+    pub const NONE: Mask<W> = Mask([0; W]);
 
     /// The lanes for which `f(lane)` holds.
     #[inline]
-    pub fn from_fn(f: impl FnMut(usize) -> bool) -> Mask<W> {
-        Mask(std::array::from_fn(f))
+    pub fn from_fn(mut f: impl FnMut(usize) -> bool) -> Mask<W> {
+        Mask(each(|l| Self::word(f(l))))
+    }
+
+    /// The mask word of a lane that is `on`: all ones, or all zeros.
+    #[inline(always)]
+    fn word(on: bool) -> u32 {
+        (on as u32).wrapping_neg()
+    }
+
+    /// Whether lane `l` is on.
+    #[inline(always)]
+    pub fn lane(self, l: usize) -> bool {
+        self.0[l] != 0
+    }
+
+    /// Turns lane `l` on or off.
+    #[inline(always)]
+    pub fn set_lane(&mut self, l: usize, on: bool) {
+        self.0[l] = Self::word(on);
+    }
+
+    /// The lanes as booleans.
+    pub fn to_bools(self) -> [bool; W] {
+        each(|l| self.lane(l))
     }
 
     /// The first `n` lanes (all of them when `n >= W`): the mask of a gang at the grid's tail.
-    #[inline]
+    #[inline(always)]
     pub fn first(n: usize) -> Mask<W> {
-        Mask(std::array::from_fn(|l| l < n))
+        if n >= W { Self::ALL } else { Self::first_few(n) }
     }
 
-    #[inline]
+    #[cold]
+    #[inline(never)]
+    fn first_few(n: usize) -> Mask<W> {
+        Mask(each(|l| Self::word(l < n)))
+    }
+
+    /// Lanes `base..base+W` of `src`; lanes past its end are off.
+    #[inline(always)]
+    pub fn load(src: &[bool], base: usize) -> Mask<W> {
+        match src.get(base..base + W) {
+            Some(s) => Mask(each(|l| Self::word(s[l]))),
+            None => Mask(tail(src, base, false).map(Self::word)),
+        }
+    }
+
+    /// Sets `dst[base + l]` for every lane `l` that is on (lanes past the end of `dst` are
+    /// dropped): where a light shines.
+    #[inline(always)]
+    pub fn mark(self, dst: &mut [bool], base: usize) {
+        match dst.get_mut(base..base + W) {
+            Some(d) => {
+                for l in 0..W {
+                    d[l] |= self.lane(l);
+                }
+            }
+            None => self.mark_tail(dst, base),
+        }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn mark_tail(self, dst: &mut [bool], base: usize) {
+        for l in 0..W {
+            if let Some(d) = dst.get_mut(base + l) {
+                *d |= self.lane(l);
+            }
+        }
+    }
+
+    #[inline(always)]
     pub fn any(self) -> bool {
-        self.0.iter().any(|&b| b)
+        self.0.iter().fold(0, |a, &b| a | b) != 0
     }
 
-    #[inline]
+    #[inline(always)]
     pub fn all(self) -> bool {
-        self.0.iter().all(|&b| b)
+        self.0.iter().fold(ON, |a, &b| a & b) == ON
     }
 
-    #[inline]
+    #[inline(always)]
     pub fn none(self) -> bool {
         !self.any()
     }
 
     /// `self & !other`
-    #[inline]
+    #[inline(always)]
     pub fn and_not(self, other: Mask<W>) -> Mask<W> {
-        Mask(std::array::from_fn(|l| self.0[l] && !other.0[l]))
+        Mask(each(|l| self.0[l] & !other.0[l]))
     }
 
     /// 1.0 where set, 0.0 elsewhere (a relation used as a value).
-    #[inline]
+    #[inline(always)]
     pub fn to_float(self) -> Lanes<W> {
-        Lanes(std::array::from_fn(|l| if self.0[l] { 1.0 } else { 0.0 }))
+        Lanes(each(|l| f32::from_bits(self.0[l] & 1.0f32.to_bits())))
     }
 }
 
 impl<const W: usize> BitAnd for Mask<W> {
     type Output = Mask<W>;
-    #[inline]
+    #[inline(always)]
     fn bitand(self, o: Mask<W>) -> Mask<W> {
-        Mask(std::array::from_fn(|l| self.0[l] & o.0[l]))
+        Mask(each(|l| self.0[l] & o.0[l]))
     }
 }
 
 impl<const W: usize> BitOr for Mask<W> {
     type Output = Mask<W>;
-    #[inline]
+    #[inline(always)]
     fn bitor(self, o: Mask<W>) -> Mask<W> {
-        Mask(std::array::from_fn(|l| self.0[l] | o.0[l]))
+        Mask(each(|l| self.0[l] | o.0[l]))
     }
 }
 
 impl<const W: usize> Not for Mask<W> {
     type Output = Mask<W>;
-    #[inline]
+    #[inline(always)]
     fn not(self) -> Mask<W> {
-        Mask(std::array::from_fn(|l| !self.0[l]))
+        Mask(each(|l| !self.0[l]))
     }
 }
 
 impl<const W: usize> Lanes<W> {
-    #[inline]
+    #[inline(always)]
     pub fn splat(v: f32) -> Lanes<W> {
         Lanes([v; W])
     }
 
     /// Loads lanes `base..base+W` of `src`; lanes past its end are 0.
-    #[inline]
+    #[inline(always)]
     pub fn load(src: &[f32], base: usize) -> Lanes<W> {
         match src.get(base..base + W) {
-            Some(s) => Lanes(std::array::from_fn(|l| s[l])),
-            None => Lanes(std::array::from_fn(|l| src.get(base + l).copied().unwrap_or(0.0))),
+            Some(s) => Lanes(each(|l| s[l])),
+            None => Lanes(tail(src, base, 0.0)),
         }
     }
 
@@ -119,8 +213,12 @@ impl<const W: usize> Lanes<W> {
     #[inline(always)]
     pub fn store(self, dst: &mut [f32], base: usize, m: Mask<W>) {
         if let Some(d) = dst.get_mut(base..base + W) {
+            if m.all() {
+                d.copy_from_slice(&self.0);
+                return;
+            }
             for l in 0..W {
-                d[l] = if m.0[l] { self.0[l] } else { d[l] };
+                d[l] = blend(m.0[l], self.0[l], d[l]);
             }
             return;
         }
@@ -132,7 +230,7 @@ impl<const W: usize> Lanes<W> {
     #[inline(never)]
     fn store_tail(self, dst: &mut [f32], base: usize, m: Mask<W>) {
         for l in 0..W {
-            if m.0[l] {
+            if m.lane(l) {
                 if let Some(d) = dst.get_mut(base + l) {
                     *d = self.0[l];
                 }
@@ -141,44 +239,91 @@ impl<const W: usize> Lanes<W> {
     }
 
     /// `m ? self : other`, lane by lane.
-    #[inline]
+    #[inline(always)]
     pub fn select(m: Mask<W>, a: Lanes<W>, b: Lanes<W>) -> Lanes<W> {
-        Lanes(std::array::from_fn(|l| if m.0[l] { a.0[l] } else { b.0[l] }))
+        if m.all() {
+            return a;
+        }
+        Lanes(each(|l| blend(m.0[l], a.0[l], b.0[l])))
     }
 
     #[inline]
     pub fn map(self, f: impl Fn(f32) -> f32) -> Lanes<W> {
-        Lanes(std::array::from_fn(|l| f(self.0[l])))
+        Lanes(each(|l| f(self.0[l])))
     }
 
     #[inline]
     pub fn zip(self, o: Lanes<W>, f: impl Fn(f32, f32) -> f32) -> Lanes<W> {
-        Lanes(std::array::from_fn(|l| f(self.0[l], o.0[l])))
+        Lanes(each(|l| f(self.0[l], o.0[l])))
     }
 
     #[inline]
     pub fn cmp(self, o: Lanes<W>, f: impl Fn(f32, f32) -> bool) -> Mask<W> {
-        Mask(std::array::from_fn(|l| f(self.0[l], o.0[l])))
+        Mask(each(|l| Mask::<W>::word(f(self.0[l], o.0[l]))))
     }
 
     #[inline]
     pub fn from_fn(f: impl FnMut(usize) -> f32) -> Lanes<W> {
-        Lanes(std::array::from_fn(f))
+        Lanes(each(f))
+    }
+}
+
+impl<const W: usize> Lanes<W> {
+    /// The square root in every lane.
+    #[inline(always)]
+    pub fn sqrt(self) -> Lanes<W> {
+        let mut out = self.0;
+        for x in &mut out {
+            *x = x.sqrt();
+        }
+        Lanes(out)
+    }
+
+    /// `max(self, o)` in every lane (`f32::max`).
+    #[inline(always)]
+    pub fn max(self, o: f32) -> Lanes<W> {
+        let mut out = self.0;
+        for x in &mut out {
+            *x = x.max(o);
+        }
+        Lanes(out)
+    }
+
+    /// `pow(self, e)` in every lane for one exponent `e`: [`crate::ops::math::pow`], with what
+    /// depends on the exponent alone worked out once.
+    #[inline(always)]
+    pub fn pow_uniform(self, e: f32) -> Lanes<W> {
+        let mut out = [0.0; W];
+        for l in 0..W {
+            out[l] = crate::ops::math::pow(self.0[l], e);
+        }
+        Lanes(out)
+    }
+
+    /// [`crate::ops::math::pow`] in every lane, in a plain loop (no closure to inline), so
+    /// that the branch-free `pow` vectorizes.
+    #[inline(always)]
+    pub fn pow(self, e: Lanes<W>) -> Lanes<W> {
+        let mut out = [0.0; W];
+        for l in 0..W {
+            out[l] = crate::ops::math::pow(self.0[l], e.0[l]);
+        }
+        Lanes(out)
     }
 }
 
 impl<const W: usize> Lanes3<W> {
-    #[inline]
+    #[inline(always)]
     pub fn splat(v: Vec3) -> Lanes3<W> {
         Lanes3 { x: [v.x; W], y: [v.y; W], z: [v.z; W] }
     }
 
-    #[inline]
+    #[inline(always)]
     pub fn from_floats(x: Lanes<W>, y: Lanes<W>, z: Lanes<W>) -> Lanes3<W> {
         Lanes3 { x: x.0, y: y.0, z: z.0 }
     }
 
-    #[inline]
+    #[inline(always)]
     pub fn load(src: &Triples, base: usize) -> Lanes3<W> {
         Lanes3 {
             x: Lanes::<W>::load(&src.x, base).0,
@@ -194,12 +339,12 @@ impl<const W: usize> Lanes3<W> {
         Lanes(self.z).store(&mut dst.z, base, m);
     }
 
-    #[inline]
+    #[inline(always)]
     pub fn lane(&self, l: usize) -> Vec3 {
         Vec3::new(self.x[l], self.y[l], self.z[l])
     }
 
-    #[inline]
+    #[inline(always)]
     pub fn set_lane(&mut self, l: usize, v: Vec3) {
         self.x[l] = v.x;
         self.y[l] = v.y;
@@ -215,7 +360,7 @@ impl<const W: usize> Lanes3<W> {
         out
     }
 
-    #[inline]
+    #[inline(always)]
     pub fn select(m: Mask<W>, a: Lanes3<W>, b: Lanes3<W>) -> Lanes3<W> {
         Lanes3 {
             x: Lanes::select(m, Lanes(a.x), Lanes(b.x)).0,
@@ -229,7 +374,7 @@ impl<const W: usize> Lanes3<W> {
         Lanes3::from_fn(|l| f(self.lane(l)))
     }
 
-    #[inline]
+    #[inline(always)]
     pub fn component(self, i: usize) -> Lanes<W> {
         match i {
             0 => Lanes(self.x),
@@ -239,13 +384,25 @@ impl<const W: usize> Lanes3<W> {
     }
 
     /// The dot product in every lane.
-    #[inline]
+    #[inline(always)]
     pub fn dot(self, o: Lanes3<W>) -> Lanes<W> {
-        Lanes(std::array::from_fn(|l| self.x[l] * o.x[l] + self.y[l] * o.y[l] + self.z[l] * o.z[l]))
+        Lanes(each(|l| self.x[l] * o.x[l] + self.y[l] * o.y[l] + self.z[l] * o.z[l]))
+    }
+
+    /// [`crate::ops::geometry::normalize`] in every lane (a zero vector stays zero), with the
+    /// same operations, so the same bits.
+    #[inline(always)]
+    pub fn normalize(self) -> Lanes3<W> {
+        let l2 = self.dot(self);
+        let mut inv = [0.0; W];
+        for l in 0..W {
+            inv[l] = if l2.0[l] > 0.0 { 1.0 / l2.0[l].sqrt() } else { 0.0 };
+        }
+        self * Lanes(inv)
     }
 
     /// The cross product in every lane.
-    #[inline]
+    #[inline(always)]
     pub fn cross(self, o: Lanes3<W>) -> Lanes3<W> {
         Lanes3::from_fn(|l| self.lane(l).cross(o.lane(l)))
     }
@@ -255,82 +412,82 @@ macro_rules! lanes_binop {
     ($trait:ident, $method:ident, $op:tt) => {
         impl<const W: usize> $trait for Lanes<W> {
             type Output = Lanes<W>;
-            #[inline]
+            #[inline(always)]
             fn $method(self, o: Lanes<W>) -> Lanes<W> {
-                Lanes(std::array::from_fn(|l| self.0[l] $op o.0[l]))
+                Lanes(each(|l| self.0[l] $op o.0[l]))
             }
         }
         impl<const W: usize> $trait<f32> for Lanes<W> {
             type Output = Lanes<W>;
-            #[inline]
+            #[inline(always)]
             fn $method(self, o: f32) -> Lanes<W> {
-                Lanes(std::array::from_fn(|l| self.0[l] $op o))
+                Lanes(each(|l| self.0[l] $op o))
             }
         }
         impl<const W: usize> $trait<Lanes<W>> for f32 {
             type Output = Lanes<W>;
-            #[inline]
+            #[inline(always)]
             fn $method(self, o: Lanes<W>) -> Lanes<W> {
-                Lanes(std::array::from_fn(|l| self $op o.0[l]))
+                Lanes(each(|l| self $op o.0[l]))
             }
         }
         impl<const W: usize> $trait for Lanes3<W> {
             type Output = Lanes3<W>;
-            #[inline]
+            #[inline(always)]
             fn $method(self, o: Lanes3<W>) -> Lanes3<W> {
                 Lanes3 {
-                    x: std::array::from_fn(|l| self.x[l] $op o.x[l]),
-                    y: std::array::from_fn(|l| self.y[l] $op o.y[l]),
-                    z: std::array::from_fn(|l| self.z[l] $op o.z[l]),
+                    x: each(|l| self.x[l] $op o.x[l]),
+                    y: each(|l| self.y[l] $op o.y[l]),
+                    z: each(|l| self.z[l] $op o.z[l]),
                 }
             }
         }
         impl<const W: usize> $trait<Vec3> for Lanes3<W> {
             type Output = Lanes3<W>;
-            #[inline]
+            #[inline(always)]
             fn $method(self, o: Vec3) -> Lanes3<W> {
                 self $op Lanes3::splat(o)
             }
         }
         impl<const W: usize> $trait<Lanes3<W>> for Vec3 {
             type Output = Lanes3<W>;
-            #[inline]
+            #[inline(always)]
             fn $method(self, o: Lanes3<W>) -> Lanes3<W> {
                 Lanes3::splat(self) $op o
             }
         }
         impl<const W: usize> $trait<Lanes<W>> for Lanes3<W> {
             type Output = Lanes3<W>;
-            #[inline]
+            #[inline(always)]
             fn $method(self, o: Lanes<W>) -> Lanes3<W> {
                 Lanes3 {
-                    x: std::array::from_fn(|l| self.x[l] $op o.0[l]),
-                    y: std::array::from_fn(|l| self.y[l] $op o.0[l]),
-                    z: std::array::from_fn(|l| self.z[l] $op o.0[l]),
+                    x: each(|l| self.x[l] $op o.0[l]),
+                    y: each(|l| self.y[l] $op o.0[l]),
+                    z: each(|l| self.z[l] $op o.0[l]),
                 }
             }
         }
         impl<const W: usize> $trait<Lanes3<W>> for Lanes<W> {
             type Output = Lanes3<W>;
-            #[inline]
+            #[inline(always)]
             fn $method(self, o: Lanes3<W>) -> Lanes3<W> {
                 Lanes3 {
-                    x: std::array::from_fn(|l| self.0[l] $op o.x[l]),
-                    y: std::array::from_fn(|l| self.0[l] $op o.y[l]),
-                    z: std::array::from_fn(|l| self.0[l] $op o.z[l]),
+                    x: each(|l| self.0[l] $op o.x[l]),
+                    y: each(|l| self.0[l] $op o.y[l]),
+                    z: each(|l| self.0[l] $op o.z[l]),
                 }
             }
         }
         impl<const W: usize> $trait<f32> for Lanes3<W> {
             type Output = Lanes3<W>;
-            #[inline]
+            #[inline(always)]
             fn $method(self, o: f32) -> Lanes3<W> {
                 self $op Lanes::splat(o)
             }
         }
         impl<const W: usize> $trait<Lanes3<W>> for f32 {
             type Output = Lanes3<W>;
-            #[inline]
+            #[inline(always)]
             fn $method(self, o: Lanes3<W>) -> Lanes3<W> {
                 Lanes::splat(self) $op o
             }
@@ -345,20 +502,20 @@ lanes_binop!(Div, div, /);
 
 impl<const W: usize> Neg for Lanes<W> {
     type Output = Lanes<W>;
-    #[inline]
+    #[inline(always)]
     fn neg(self) -> Lanes<W> {
-        Lanes(std::array::from_fn(|l| -self.0[l]))
+        Lanes(each(|l| -self.0[l]))
     }
 }
 
 impl<const W: usize> Neg for Lanes3<W> {
     type Output = Lanes3<W>;
-    #[inline]
+    #[inline(always)]
     fn neg(self) -> Lanes3<W> {
         Lanes3 {
-            x: std::array::from_fn(|l| -self.x[l]),
-            y: std::array::from_fn(|l| -self.y[l]),
-            z: std::array::from_fn(|l| -self.z[l]),
+            x: each(|l| -self.x[l]),
+            y: each(|l| -self.y[l]),
+            z: each(|l| -self.z[l]),
         }
     }
 }
@@ -383,14 +540,14 @@ mod tests {
     #[test]
     fn masks_select_and_guard_the_tail() {
         let m = Mask::<4>::first(3);
-        assert_eq!(m.0, [true, true, true, false]);
+        assert_eq!(m.to_bools(), [true, true, true, false]);
         assert!(m.any() && !m.all());
         let a = Lanes::<4>::splat(1.0);
         let b = Lanes::<4>::splat(2.0);
         let gt = Lanes([0.0, 5.0, 0.0, 5.0]).cmp(Lanes::splat(1.0), |x, y| x > y);
         assert_eq!(Lanes::select(gt, a, b).0, [2.0, 1.0, 2.0, 1.0]);
-        assert_eq!((gt & m).0, [false, true, false, false]);
-        assert_eq!(m.and_not(gt).0, [true, false, true, false]);
+        assert_eq!((gt & m).to_bools(), [false, true, false, false]);
+        assert_eq!(m.and_not(gt).to_bools(), [true, false, true, false]);
         // Loading past the end gives zeros; storing past the end writes nothing.
         let src = [1.0, 2.0, 3.0];
         let l = Lanes::<4>::load(&src, 0);

@@ -12,6 +12,7 @@ use glam::Vec3;
 use crate::context::ShadeCtx;
 use crate::gang::{Lanes, Lanes3, Mask};
 use crate::light::{Emission, LightSample, category_matches};
+use crate::ops::geometry::normalize;
 use crate::ops::lighting;
 use crate::value::Value;
 use crate::wide::{Wide3, WideMask};
@@ -47,6 +48,10 @@ impl LightSet {
 pub fn in_cone(l: Vec3, axis: Vec3, cos_angle: f32) -> bool {
     if cos_angle <= -1.0 {
         return true;
+    }
+    if cos_angle == 0.0 {
+        // the hemisphere: the same test without the lengths (a zero vector gives 0 >= 0)
+        return l.dot(axis) >= 0.0;
     }
     let len = (l.length_squared() * axis.length_squared()).sqrt();
     len == 0.0 || l.dot(axis) >= cos_angle * len
@@ -93,7 +98,7 @@ pub fn lanes<const W: usize>(
     let l = Lanes3::from_fn(|i| get(&s.l, base + i));
     let cl = Lanes3::from_fn(|i| get(&s.cl, base + i));
     let ol = Lanes3::from_fn(|i| get(&s.ol, base + i));
-    (l, cl, ol, Mask(std::array::from_fn(|i| lit(s, base + i))))
+    (l, cl, ol, Mask::from_fn(|i| lit(s, base + i)))
 }
 
 /// A light's L, Cl and Ol over the whole grid of `n` points, and where it shines.
@@ -104,8 +109,13 @@ pub fn wide(s: &LightSample, n: usize) -> (Wide3, Wide3, Wide3, WideMask) {
     (l, cl, ol, WideMask::from_fn(n, |k| lit(s, k)))
 }
 
-/// The cosine of the half-angle PI/2 of the lighting shadeops' cone.
-const HEMISPHERE: f32 = 0.0;
+/// The cone of the lighting shadeops (half-angle PI/2 around `n`), tested as
+/// `normalize(l) . n >= 0`: the sign of the dot product the terms use (a zero `l` counts as
+/// inside, and adds 0).
+#[inline]
+fn in_hemisphere(l: Vec3, n: Vec3) -> bool {
+    normalize(l).dot(n) >= 0.0
+}
 
 /// `ambient()` at point `k`.
 pub fn ambient_at(set: &LightSet, k: usize) -> Vec3 {
@@ -120,7 +130,7 @@ pub fn diffuse_at(set: &LightSet, k: usize, n: Vec3) -> Vec3 {
             continue;
         }
         let (l, cl, _) = at(s, k);
-        if in_cone(l, n, HEMISPHERE) {
+        if in_hemisphere(l, n) {
             acc += lighting::diffuse_term(cl, l, n);
         }
     }
@@ -135,7 +145,7 @@ pub fn specular_at(set: &LightSet, k: usize, n: Vec3, v: Vec3, roughness: f32) -
             continue;
         }
         let (l, cl, _) = at(s, k);
-        if in_cone(l, n, HEMISPHERE) {
+        if in_hemisphere(l, n) {
             acc += lighting::specular_term(cl, l, n, v, roughness);
         }
     }
@@ -151,31 +161,29 @@ pub fn phong_at(set: &LightSet, k: usize, n: Vec3, v: Vec3, size: f32) -> Vec3 {
             continue;
         }
         let (l, cl, _) = at(s, k);
-        if in_cone(l, n, HEMISPHERE) {
+        if in_hemisphere(l, n) {
             acc += lighting::phong_term_with(cl, l, r, size);
         }
     }
     acc
 }
 
-/// A light's L and Cl over the lanes `base..base+W` (0 past the grid's end) and the lanes it
-/// shines on: SoA loads, no per-lane lookups.
+/// A light over the lanes `base..base+W`: the unit vector toward it (`normalize(L)`), the
+/// cosine `normalize(L) . n`, and the lanes it shines on that lie in the hemisphere around `n`
+/// (none for an ambient light, none past the grid's end).
 #[inline(always)]
-fn gang_light<const W: usize>(s: &LightSample, base: usize) -> (Lanes3<W>, Lanes3<W>, Mask<W>) {
+fn gang_light<const W: usize>(
+    s: &LightSample,
+    base: usize,
+    n: Lanes3<W>,
+) -> (Lanes3<W>, Lanes<W>, Mask<W>) {
     let lit = match &s.emission {
-        Emission::Ambient => Mask::NONE,
-        Emission::Lit(m) => Mask::from_fn(|i| {
-            let k = base + i;
-            k < s.cl.len() && m.get(k).copied().unwrap_or(false)
-        }),
+        Emission::Ambient => return (Lanes3::splat(Vec3::ZERO), Lanes::splat(0.0), Mask::NONE),
+        Emission::Lit(m) => Mask::load(&m[..m.len().min(s.cl.len())], base),
     };
-    (Lanes3::load(&s.l, base), Lanes3::load(&s.cl, base), lit)
-}
-
-/// The lanes where `l` lies in the hemisphere around `n` ([`in_cone`] with half-angle PI/2).
-#[inline(always)]
-fn gang_hemisphere<const W: usize>(l: Lanes3<W>, n: Lanes3<W>) -> Mask<W> {
-    Mask::from_fn(|i| in_cone(l.lane(i), n.lane(i), HEMISPHERE))
+    let lu = Lanes3::load(&s.l, base).normalize();
+    let cos = lu.dot(n);
+    (lu, cos, lit & cos.cmp(Lanes::splat(0.0), |d, z| d >= z))
 }
 
 /// `ambient()` over the lanes `base..base+W`: the same sum as [`ambient_at`], light by light.
@@ -189,6 +197,10 @@ pub fn ambient_gang<const W: usize>(set: &LightSet, base: usize) -> Lanes3<W> {
     acc
 }
 
+// The gang forms below compute what the per-point forms compute, with the same operations in
+// the same order (so the same values, bit for bit), written as whole-gang operations so that
+// they vectorize: `diffuse_term`, `specular_with` and `phong_term_with` of ops::lighting.
+
 /// `diffuse(n)` over the lanes `base..base+W`: the sum of [`diffuse_at`], in the same order
 /// (so the same values), light by light over the whole gang.
 pub fn diffuse_gang<const W: usize>(set: &LightSet, base: usize, n: Lanes3<W>) -> Lanes3<W> {
@@ -197,12 +209,11 @@ pub fn diffuse_gang<const W: usize>(set: &LightSet, base: usize, n: Lanes3<W>) -
         if set.nondiffuse[i] {
             continue;
         }
-        let (l, cl, lit) = gang_light::<W>(s, base);
-        let m = lit & gang_hemisphere(l, n);
+        let (_, cos, m) = gang_light::<W>(s, base, n);
         if m.none() {
             continue;
         }
-        let t = Lanes3::from_fn(|k| lighting::diffuse_term(cl.lane(k), l.lane(k), n.lane(k)));
+        let t = Lanes3::load(&s.cl, base) * cos;
         acc = Lanes3::select(m, acc + t, acc);
     }
     acc
@@ -216,21 +227,45 @@ pub fn specular_gang<const W: usize>(
     v: Lanes3<W>,
     roughness: Lanes<W>,
 ) -> Lanes3<W> {
-    let mut acc = Lanes3::splat(Vec3::ZERO);
     // The exponent depends on the point only: once per gang, not once per light.
     let exponent = roughness.map(lighting::specular_exponent);
+    specular_sum(set, base, n, v, |x| x.pow(exponent))
+}
+
+/// [`specular_gang`] for a roughness that is the same for the whole grid: the exponent, and
+/// what `pow` works out from the exponent alone, once.
+pub fn specular_gang_uniform<const W: usize>(
+    set: &LightSet,
+    base: usize,
+    n: Lanes3<W>,
+    v: Lanes3<W>,
+    roughness: f32,
+) -> Lanes3<W> {
+    let exponent = lighting::specular_exponent(roughness);
+    specular_sum(set, base, n, v, |x| x.pow_uniform(exponent))
+}
+
+/// The sum over the lights of `Cl * pow(max(0, N . H), exponent)`; `pow` raises to the
+/// exponent.
+#[inline(always)]
+fn specular_sum<const W: usize>(
+    set: &LightSet,
+    base: usize,
+    n: Lanes3<W>,
+    v: Lanes3<W>,
+    pow: impl Fn(Lanes<W>) -> Lanes<W>,
+) -> Lanes3<W> {
+    let mut acc = Lanes3::splat(Vec3::ZERO);
     for (i, s) in set.iter().enumerate() {
         if set.nonspecular[i] {
             continue;
         }
-        let (l, cl, lit) = gang_light::<W>(s, base);
-        let m = lit & gang_hemisphere(l, n);
+        let (lu, _, m) = gang_light::<W>(s, base, n);
         if m.none() {
             continue;
         }
-        let t = Lanes3::from_fn(|k| {
-            cl.lane(k) * lighting::specular_with(l.lane(k), n.lane(k), v.lane(k), exponent.0[k])
-        });
+        let h = (lu + v).normalize();
+        let t = Lanes3::load(&s.cl, base) * pow(n.dot(h).max(0.0));
         acc = Lanes3::select(m, acc + t, acc);
     }
     acc
@@ -250,14 +285,11 @@ pub fn phong_gang<const W: usize>(
         if set.nonspecular[i] {
             continue;
         }
-        let (l, cl, lit) = gang_light::<W>(s, base);
-        let m = lit & gang_hemisphere(l, n);
+        let (lu, _, m) = gang_light::<W>(s, base, n);
         if m.none() {
             continue;
         }
-        let t = Lanes3::from_fn(|k| {
-            lighting::phong_term_with(cl.lane(k), l.lane(k), r.lane(k), size.0[k])
-        });
+        let t = Lanes3::load(&s.cl, base) * r.dot(lu).max(0.0).pow(size);
         acc = Lanes3::select(m, acc + t, acc);
     }
     acc
@@ -282,7 +314,7 @@ mod tests {
     }
 
     #[test]
-    fn specular_gang_gives_the_per_point_values_bit_for_bit() {
+    fn gang_forms_give_the_per_point_values_bit_for_bit() {
         let l = [
             Vec3::new(0.3, -0.2, 1.0),
             Vec3::ZERO,
@@ -298,15 +330,23 @@ mod tests {
         let v = Lanes3::<8>::from_fn(|k| Vec3::new(0.0, -0.1 * k as f32, 1.0).normalize());
         let r = Lanes::<8>::from_fn(|k| [0.1, 0.0, -1.0, 0.5, 0.25, 0.05, 0.3, 0.1][k]);
         let gang = specular_gang(&set, 0, n, v, r);
+        let bits = |x: Vec3| (x.x.to_bits(), x.y.to_bits(), x.z.to_bits());
+        let diffuse = diffuse_gang(&set, 0, n);
+        let phong = phong_gang(&set, 0, n, v, r * 40.0);
+        let uniform = specular_gang_uniform(&set, 0, n, v, 0.3);
         for k in 0..8 {
             let one = specular_at(&set, k, n.lane(k), v.lane(k), r.0[k]);
-            let g = gang.lane(k);
-            assert_eq!(
-                (g.x.to_bits(), g.y.to_bits(), g.z.to_bits()),
-                (one.x.to_bits(), one.y.to_bits(), one.z.to_bits()),
-                "lane {k}"
-            );
+            assert_eq!(bits(gang.lane(k)), bits(one), "specular, lane {k}");
+            let one = diffuse_at(&set, k, n.lane(k));
+            assert_eq!(bits(diffuse.lane(k)), bits(one), "diffuse, lane {k}");
+            let one = phong_at(&set, k, n.lane(k), v.lane(k), r.0[k] * 40.0);
+            assert_eq!(bits(phong.lane(k)), bits(one), "phong, lane {k}");
+            let one = specular_at(&set, k, n.lane(k), v.lane(k), 0.3);
+            assert_eq!(bits(uniform.lane(k)), bits(one), "uniform specular, lane {k}");
         }
+        // Lane 3: L = X and Y, N = (0.3, 0.2, 1) (diffuse takes N as given): Cl (0.3 + 0.2).
+        let expect = Vec3::new(1.0, 0.5, 0.25) * 0.5;
+        assert!((diffuse.lane(3) - expect).abs().max_element() < 1e-6);
         // Lane 2's first light is behind the surface: only the second (L = Y) counts there,
         // and with V = Z, N nearly Z, roughness 1e-6 (raised from -1) its highlight is 0.
         assert_eq!(gang.lane(2), Vec3::ZERO);

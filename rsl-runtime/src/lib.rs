@@ -19,6 +19,7 @@ pub mod context;
 pub mod derivatives;
 pub mod exec;
 pub mod gang;
+pub mod gang_ops;
 pub mod grid;
 pub mod illum;
 pub mod info;

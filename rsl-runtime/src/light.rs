@@ -21,10 +21,11 @@ pub trait LightShader: Shader {
     /// A copy with some parameters replaced, for `illuminance(..., "send:light:NAME", value)`.
     fn with_params(&self, overrides: &[(String, Value)]) -> Box<dyn LightShader>;
 
-    /// Which of the surface's optional fields (`"n"`, `"ng"`, `"dpdu"`, `"dpdv"`, `"s"`, `"t"`)
-    /// the light's code reads; its grid copies only those (Ps, P, u, v, du, dv and the
-    /// uniforms are always there). `None`, the default, copies them all. Generated lights
-    /// give the list their code reads.
+    /// Which of the grid's fields (`"p"`, `"ps"`, `"n"`, `"ng"`, `"dpdu"`, `"dpdv"`, `"s"`,
+    /// `"t"`, `"u"`, `"v"`, `"du"`, `"dv"`, and `"ol"`, read or written) the light's code
+    /// uses; its grid fills only those (the uniforms, L and Cl are always there; a light that
+    /// does not set Ol has none, which reads as 0). `None`, the default, fills them all.
+    /// Generated lights give the list their code reads.
     fn grid_fields(&self) -> Option<&'static [&'static str]> {
         None
     }
@@ -171,17 +172,23 @@ impl LightCache {
 }
 
 /// Runs every light of `lights` over the points `ps` (taken from `surface`), returning one
-/// sample per light in order.
+/// sample per light in order. `ps` is lent to the light grids that read it (a light cannot
+/// write Ps) and is back in place at the end.
 pub(crate) fn evaluate_lights(
     lights: &[LightInstance],
     surface: &Grid,
-    ps: &Triples,
+    ps: &mut Triples,
     overrides: &[(String, Value)],
     ctx: &mut ShadeCtx,
 ) -> Vec<LightSample> {
     let mut out = Vec::with_capacity(lights.len());
     for (index, inst) in lights.iter().enumerate() {
-        let mut g = light_grid(surface, ps, inst.shader_space, inst.shader.grid_fields());
+        let fields = inst.shader.grid_fields();
+        let lend = fields.is_none_or(|f| f.contains(&"ps"));
+        let mut g = light_grid(surface, inst.shader_space, fields);
+        if lend {
+            g.ps = std::mem::take(ps);
+        }
         let saved_space = ctx.shader_space;
         ctx.shader_space = inst.shader_space;
         let (emission, mut outputs) = if overrides.is_empty() {
@@ -200,6 +207,9 @@ pub(crate) fn evaluate_lights(
             }
         }
         ctx.shader_space = saved_space;
+        if lend {
+            *ps = std::mem::take(&mut g.ps);
+        }
         let mut l = std::mem::take(&mut g.l);
         negate(&mut l);
         let (cl, ol) = (std::mem::take(&mut g.cl), std::mem::take(&mut g.ol));
@@ -209,22 +219,26 @@ pub(crate) fn evaluate_lights(
     out
 }
 
-/// The grid a light runs on: Ps = the shaded points, P = the light's position (the origin of
-/// its shader space), Cl = Ol = L = 0 to start, and the surface's geometry (N, Ng, dPdu, dPdv,
-/// u, v, du, dv, s, t) and uniforms. The globals a light shader cannot read (Cs, Os, I, Ci,
+/// The grid a light runs on, but for Ps (the shaded points, which the caller puts in): P = the
+/// light's position (the origin of its shader space), Cl = Ol = L = 0 to start, and the
+/// surface's geometry (N, Ng, dPdu, dPdv, u, v, du, dv, s, t) and uniforms. The globals a light shader cannot read (Cs, Os, I, Ci,
 /// Oi, dPdtime: see the checker's light globals) are left empty rather than copied (a load
-/// from them would give 0), as are the optional fields the light does not read (`fields`, see
+/// from them would give 0), as are the fields the light does not read (`fields`, see
 /// [`LightShader::grid_fields`]); no output parameters of the surface come along.
-fn light_grid(surface: &Grid, ps: &Triples, shader_space: Mat4, fields: Option<&[&str]>) -> Grid {
+fn light_grid(surface: &Grid, shader_space: Mat4, fields: Option<&[&str]>) -> Grid {
     let n = surface.len();
     let wants = |f: &str| fields.is_none_or(|l| l.contains(&f));
     let t = |f: &str, src: &Triples| if wants(f) { pool::copy3(src) } else { Triples::default() };
     let c = |f: &str, src: &Vec<f32>| if wants(f) { pool::copy(src) } else { Vec::new() };
-    let origin = shader_space.project_point3(Vec3::ZERO);
+    let p = if wants("p") {
+        pool::splat(n, shader_space.project_point3(Vec3::ZERO))
+    } else {
+        Triples::default()
+    };
     Grid {
         nu: surface.nu,
         nv: surface.nv,
-        p: pool::splat(n, origin),
+        p,
         n: t("n", &surface.n),
         ng: t("ng", &surface.ng),
         i: Triples::default(),
@@ -235,16 +249,16 @@ fn light_grid(surface: &Grid, ps: &Triples, shader_space: Mat4, fields: Option<&
         os: Triples::default(),
         ci: Triples::default(),
         oi: Triples::default(),
-        ps: pool::copy3(ps),
+        ps: Triples::default(),
         l: pool::splat(n, Vec3::ZERO),
         cl: pool::splat(n, Vec3::ZERO),
-        ol: pool::splat(n, Vec3::ZERO),
+        ol: if wants("ol") { pool::splat(n, Vec3::ZERO) } else { Triples::default() },
         s: c("s", &surface.s),
         t: c("t", &surface.t),
-        u: pool::copy(&surface.u),
-        v: pool::copy(&surface.v),
-        du: pool::copy(&surface.du),
-        dv: pool::copy(&surface.dv),
+        u: c("u", &surface.u),
+        v: c("v", &surface.v),
+        du: c("du", &surface.du),
+        dv: c("dv", &surface.dv),
         e: surface.e,
         time: surface.time,
         dtime: surface.dtime,
@@ -288,17 +302,23 @@ mod tests {
     fn a_light_grid_copies_what_the_light_reads() {
         let mut surface = Grid::test_grid(3, 2);
         surface.outputs.push(("x".into(), Value::Float(1.0)));
-        let ps = Triples::splat(6, Vec3::new(1.0, 2.0, 3.0));
         let at = Mat4::from_translation(Vec3::new(0.0, 0.0, 5.0));
-        let g = light_grid(&surface, &ps, at, Some(&["n", "t"]));
+        let g = light_grid(&surface, at, Some(&["p", "n", "t", "u", "dv", "ol"]));
         assert_eq!((g.n.clone(), g.t.clone()), (surface.n.clone(), surface.t.clone()));
         assert!(g.ng.is_empty() && g.dpdu.is_empty() && g.dpdv.is_empty() && g.s.is_empty());
-        // always there: Ps, P at the light, u, v, du, dv, and no surface outputs
-        assert_eq!(g.ps, ps);
+        assert!(g.v.is_empty() && g.du.is_empty());
+        // P at the light, and no surface outputs; Ps is the caller's to lend
+        assert!(g.ps.is_empty());
         assert_eq!(g.p.get(4), Vec3::new(0.0, 0.0, 5.0));
         assert_eq!((g.u.clone(), g.dv.clone()), (surface.u.clone(), surface.dv.clone()));
         assert!(g.outputs.is_empty() && g.cs.is_empty() && g.i.is_empty());
-        let all = light_grid(&surface, &ps, at, None);
+        // always there: L and Cl, zero; Ol when the light names it
+        assert_eq!(g.l, Triples::splat(6, Vec3::ZERO));
+        assert_eq!(g.cl, g.ol);
+        let none = light_grid(&surface, at, Some(&[]));
+        assert!(none.p.is_empty() && none.u.is_empty() && none.ol.is_empty());
+        assert_eq!(none.cl, Triples::splat(6, Vec3::ZERO));
+        let all = light_grid(&surface, at, None);
         assert_eq!((all.ng, all.s, all.dpdv), (surface.ng, surface.s, surface.dpdv));
     }
 

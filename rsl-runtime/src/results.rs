@@ -11,16 +11,23 @@ use crate::value::Value;
 
 /// How many of `a` are NaN or infinite, and the first such position.
 fn bad_floats(a: &[f32]) -> (usize, Option<usize>) {
-    // A branch-free count first (it vectorizes); the position only when there is one.
-    let n = a.iter().fold(0usize, |n, x| n + usize::from(!x.is_finite()));
-    if n == 0 { (0, None) } else { (n, a.iter().position(|x| !x.is_finite())) }
+    if !any_bad(a) {
+        return (0, None);
+    }
+    let n = a.iter().filter(|x| !x.is_finite()).count();
+    (n, a.iter().position(|x| !x.is_finite()))
+}
+
+/// Whether any of `a` is NaN or infinite: the magnitude's bits above those of `f32::MAX`,
+/// or-ed over the slice with no branch (one vector compare per four values).
+fn any_bad(a: &[f32]) -> bool {
+    a.iter().fold(false, |bad, x| bad | ((x.to_bits() & 0x7fff_ffff) as i32 > 0x7f7f_ffff))
 }
 
 /// The same for triples: points with a non-finite component.
 fn bad_triples(t: &Triples) -> (usize, Option<usize>) {
     let bad = |k: usize| !(t.x[k].is_finite() && t.y[k].is_finite() && t.z[k].is_finite());
-    let any = bad_floats(&t.x).0 + bad_floats(&t.y).0 + bad_floats(&t.z).0;
-    if any == 0 {
+    if !(any_bad(&t.x) || any_bad(&t.y) || any_bad(&t.z)) {
         return (0, None);
     }
     let len = t.x.len().min(t.y.len()).min(t.z.len());
@@ -83,6 +90,9 @@ mod tests {
     fn counts_and_finds_non_finite_values() {
         assert_eq!(bad_floats(&[1.0, 2.0]), (0, None));
         assert_eq!(bad_floats(&[1.0, f32::NAN, f32::INFINITY]), (2, Some(1)));
+        // the edges of the finite range are finite; either infinity and any NaN are not
+        assert!(!any_bad(&[f32::MAX, f32::MIN, -0.0, f32::MIN_POSITIVE / 4.0]));
+        assert!(any_bad(&[0.0, f32::NEG_INFINITY]) && any_bad(&[-f32::NAN]));
         let t = Triples {
             x: vec![0.0, 0.0, f32::NEG_INFINITY],
             y: vec![0.0, f32::NAN, 0.0],

@@ -168,7 +168,6 @@ impl ::rsl_runtime::shader::SurfaceShader for Arrays {
         ctx: &mut ::rsl_runtime::context::ShadeCtx,
     ) {
         let __n = g.len();
-        let __seed = ::rsl_runtime::exec::grid_seed(g);
         let mut v0_weights: ::std::vec::Vec<f32> = self.weights.clone();
         let mut v8_u: ::std::vec::Vec<f32> = ::std::vec![0.0f32; 2];
         v8_u = ::std::vec![1f32, 2f32];
@@ -211,7 +210,7 @@ impl ::rsl_runtime::shader::SurfaceShader for Arrays {
                 let __a2 = v6_s;
                 let __m3 = __tail;
                 for __l in 0..GANG_W {
-                    if __m3.0[__l] {
+                    if __m3.lane(__l) {
                         if let Some(__k) = ::rsl_runtime::exec::lane_index(
                             ctx,
                             "arrays.sl@0",
@@ -227,7 +226,7 @@ impl ::rsl_runtime::shader::SurfaceShader for Arrays {
                 let __a5 = v7_t;
                 let __m6 = __tail;
                 for __l in 0..GANG_W {
-                    if __m6.0[__l] {
+                    if __m6.lane(__l) {
                         if let Some(__k) = ::rsl_runtime::exec::lane_index(
                             ctx,
                             "arrays.sl@0",
@@ -249,7 +248,7 @@ impl ::rsl_runtime::shader::SurfaceShader for Arrays {
                 >::from_fn(|__l| ::rsl_runtime::exec::get(
                     ctx,
                     "arrays.sl@100",
-                    __x8.0[__l],
+                    __x8.lane(__l),
                     &v0_weights,
                     __a9.0[__l],
                 ));
@@ -262,7 +261,7 @@ impl ::rsl_runtime::shader::SurfaceShader for Arrays {
                 >::from_fn(|__l| match ::rsl_runtime::exec::lane_index(
                     ctx,
                     "arrays.sl@120",
-                    __x10.0[__l],
+                    __x10.lane(__l),
                     __a11,
                     2,
                 ) {
@@ -274,7 +273,7 @@ impl ::rsl_runtime::shader::SurfaceShader for Arrays {
                     >::from_fn(|__l| match ::rsl_runtime::exec::lane_index(
                         ctx,
                         "arrays.sl@140",
-                        __x12.0[__l],
+                        __x12.lane(__l),
                         __a13,
                         2,
                     ) {
@@ -293,7 +292,7 @@ impl ::rsl_runtime::shader::SurfaceShader for Arrays {
                     let __a20 = ::rsl_runtime::gang::Lanes::<GANG_W>::splat(10f32);
                     let __m21 = __m18;
                     for __l in 0..GANG_W {
-                        if __m21.0[__l] {
+                        if __m21.lane(__l) {
                             if let Some(__k) = ::rsl_runtime::exec::lane_index(
                                 ctx,
                                 "arrays.sl@0",
@@ -315,7 +314,7 @@ impl ::rsl_runtime::shader::SurfaceShader for Arrays {
                 >::from_fn(|__l| match ::rsl_runtime::exec::lane_index(
                     ctx,
                     "arrays.sl@240",
-                    __x22.0[__l],
+                    __x22.lane(__l),
                     __a23,
                     2,
                 ) {

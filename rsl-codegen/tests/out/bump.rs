@@ -153,7 +153,6 @@ impl ::rsl_runtime::shader::DisplacementShader for Bump {
         ctx: &mut ::rsl_runtime::context::ShadeCtx,
     ) {
         let __n = g.len();
-        let __seed = ::rsl_runtime::exec::grid_seed(g);
         let mut v0_Km: f32 = self.Km;
         {
             for __gi in 0..::rsl_runtime::exec::gang_count(__n, GANG_W) {

@@ -131,7 +131,6 @@ impl ::rsl_runtime::shader::SurfaceShader for DerivInIf {
         ctx: &mut ::rsl_runtime::context::ShadeCtx,
     ) {
         let __n = g.len();
-        let __seed = ::rsl_runtime::exec::grid_seed(g);
         let mut a1_d = ::std::vec![0.0f32; __n];
         {
             for __gi in 0..::rsl_runtime::exec::gang_count(__n, GANG_W) {

@@ -131,7 +131,6 @@ impl ::rsl_runtime::shader::SurfaceShader for LitIf {
         ctx: &mut ::rsl_runtime::context::ShadeCtx,
     ) {
         let __n = g.len();
-        let __seed = ::rsl_runtime::exec::grid_seed(g);
         {
             let __ls6 = ::rsl_runtime::illum::LightSet::new(
                 ctx.light_samples(g, &g.p, &[]),

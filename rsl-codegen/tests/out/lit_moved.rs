@@ -131,7 +131,6 @@ impl ::rsl_runtime::shader::SurfaceShader for LitMoved {
         ctx: &mut ::rsl_runtime::context::ShadeCtx,
     ) {
         let __n = g.len();
-        let __seed = ::rsl_runtime::exec::grid_seed(g);
         let mut a2_acc = ::rsl_runtime::grid::Triples::splat(
             __n,
             ::rsl_runtime::glam::Vec3::ZERO,

@@ -160,7 +160,6 @@ impl ::rsl_runtime::shader::SurfaceShader for Messages {
         ctx: &mut ::rsl_runtime::context::ShadeCtx,
     ) {
         let __n = g.len();
-        let __seed = ::rsl_runtime::exec::grid_seed(g);
         let mut v0_which: ::std::string::String = self.which.clone();
         {
             let __ls1 = ::rsl_runtime::illum::LightSet::new(

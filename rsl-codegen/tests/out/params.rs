@@ -273,7 +273,6 @@ impl ::rsl_runtime::shader::SurfaceShader for Params {
         ctx: &mut ::rsl_runtime::context::ShadeCtx,
     ) {
         let __n = g.len();
-        let __seed = ::rsl_runtime::exec::grid_seed(g);
         let mut a1_result = self.result.to_vec(__n);
         let mut v2_center: ::rsl_runtime::glam::Vec3 = ::rsl_runtime::ops::matrix::transform_point(
             ::rsl_runtime::spaces::to_current(ctx, "shader", "params.sl@0"),

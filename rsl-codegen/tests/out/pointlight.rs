@@ -226,7 +226,6 @@ impl ::rsl_runtime::light::LightShader for Pointlight {
         ctx: &mut ::rsl_runtime::context::ShadeCtx,
     ) -> ::rsl_runtime::light::Emission {
         let __n = g.len();
-        let __seed = ::rsl_runtime::exec::grid_seed(g);
         let mut __lit = ::std::vec![false; __n];
         let mut v0_intensity: f32 = self.intensity;
         let mut v1_lightcolor: ::rsl_runtime::glam::Vec3 = self.lightcolor;
@@ -249,13 +248,7 @@ impl ::rsl_runtime::light::LightShader for Pointlight {
                 let __L1 = (::rsl_runtime::gang::Lanes3::<GANG_W>::load(&g.ps, __base)
                     - v2_from);
                 let mut __m2 = __tail;
-                for __l in 0..GANG_W {
-                    if __m2.0[__l] {
-                        if let Some(__x) = __lit.get_mut((__base + __l)) {
-                            *__x = true;
-                        }
-                    }
-                }
+                __m2.mark(&mut __lit, __base);
                 v4_L = ::rsl_runtime::gang::Lanes3::select(__m2, __L1, v4_L);
                 if __m2.any() {
                     let __a3 = (v4_L).dot(v4_L);
@@ -277,7 +270,7 @@ impl ::rsl_runtime::light::LightShader for Pointlight {
         ::rsl_runtime::light::Emission::Lit(__lit)
     }
     fn grid_fields(&self) -> ::std::option::Option<&'static [&'static str]> {
-        ::std::option::Option::Some(&[])
+        ::std::option::Option::Some(&["ps"])
     }
     fn with_params(
         &self,

@@ -131,7 +131,6 @@ impl ::rsl_runtime::shader::SurfaceShader for PrintfVarying {
         ctx: &mut ::rsl_runtime::context::ShadeCtx,
     ) {
         let __n = g.len();
-        let __seed = ::rsl_runtime::exec::grid_seed(g);
         {
             for __gi in 0..::rsl_runtime::exec::gang_count(__n, GANG_W) {
                 let __base = __gi * GANG_W;
@@ -152,7 +151,7 @@ impl ::rsl_runtime::shader::SurfaceShader for PrintfVarying {
                     let __a6 = v0_s;
                     let __pm7 = __m5;
                     for __l in 0..GANG_W {
-                        if __pm7.0[__l] {
+                        if __pm7.lane(__l) {
                             ::rsl_runtime::exec::printf(
                                 ctx,
                                 "printf_varying.sl@70",

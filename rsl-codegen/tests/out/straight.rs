@@ -191,7 +191,6 @@ impl ::rsl_runtime::shader::SurfaceShader for Straight {
         ctx: &mut ::rsl_runtime::context::ShadeCtx,
     ) {
         let __n = g.len();
-        let __seed = ::rsl_runtime::exec::grid_seed(g);
         let mut v0_Kd: f32 = self.Kd;
         let mut v1_tint: ::rsl_runtime::glam::Vec3 = self.tint;
         let mut v7_k: f32 = 0.0f32;

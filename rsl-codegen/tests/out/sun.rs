@@ -212,7 +212,6 @@ impl ::rsl_runtime::light::LightShader for Sun {
         ctx: &mut ::rsl_runtime::context::ShadeCtx,
     ) -> ::rsl_runtime::light::Emission {
         let __n = g.len();
-        let __seed = ::rsl_runtime::exec::grid_seed(g);
         let mut __lit = ::std::vec![false; __n];
         let mut v0_dir: ::rsl_runtime::glam::Vec3 = self.dir;
         let mut a2_shade = self.shade.to_vec(__n);
@@ -233,13 +232,7 @@ impl ::rsl_runtime::light::LightShader for Sun {
                 >>::load(&g.l, __base);
                 let __L1 = ::rsl_runtime::gang::Lanes3::<GANG_W>::splat(v0_dir);
                 let mut __m2 = __tail;
-                for __l in 0..GANG_W {
-                    if __m2.0[__l] {
-                        if let Some(__x) = __lit.get_mut((__base + __l)) {
-                            *__x = true;
-                        }
-                    }
-                }
+                __m2.mark(&mut __lit, __base);
                 v4_L = ::rsl_runtime::gang::Lanes3::select(__m2, __L1, v4_L);
                 if __m2.any() {
                     v3_Cl = ::rsl_runtime::gang::Lanes3::select(

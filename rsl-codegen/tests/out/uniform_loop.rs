@@ -131,7 +131,6 @@ impl ::rsl_runtime::shader::SurfaceShader for UniformLoop {
         ctx: &mut ::rsl_runtime::context::ShadeCtx,
     ) {
         let __n = g.len();
-        let __seed = ::rsl_runtime::exec::grid_seed(g);
         let mut v1_i: f32 = 0.0f32;
         v1_i = 0f32;
         {

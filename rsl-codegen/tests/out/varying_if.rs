@@ -131,7 +131,6 @@ impl ::rsl_runtime::shader::SurfaceShader for VaryingIf {
         ctx: &mut ::rsl_runtime::context::ShadeCtx,
     ) {
         let __n = g.len();
-        let __seed = ::rsl_runtime::exec::grid_seed(g);
         {
             for __gi in 0..::rsl_runtime::exec::gang_count(__n, GANG_W) {
                 let __base = __gi * GANG_W;

@@ -37,6 +37,20 @@ impl WideMask {
         WideMask(vec![on; n])
     }
 
+    /// Whether point `k` is on.
+    #[inline]
+    pub fn lane(&self, k: usize) -> bool {
+        self.0[k]
+    }
+
+    /// Sets `dst[k]` for every point `k` that is on (points past the end of `dst` are
+    /// dropped): where a light shines.
+    pub fn mark(&self, dst: &mut [bool]) {
+        for (d, &on) in dst.iter_mut().zip(&self.0) {
+            *d |= on;
+        }
+    }
+
     pub fn from_fn(n: usize, f: impl FnMut(usize) -> bool) -> WideMask {
         WideMask((0..n).map(f).collect())
     }
