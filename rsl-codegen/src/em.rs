@@ -108,6 +108,9 @@ pub(crate) struct Em<'c, 'a> {
     counter: u32,
     /// Variables this segment reads or writes (its locals).
     pub seg_vars: Vec<VarId>,
+    /// Calls of the statement being emitted whose value is already computed (lighting fusion,
+    /// `Em::fuse_lighting`): the call and its value.
+    pub fused: Vec<(rsl_frontend::ir::ExprId, Val)>,
 }
 
 impl<'c, 'a> Em<'c, 'a> {
@@ -129,6 +132,7 @@ impl<'c, 'a> Em<'c, 'a> {
             out: Vec::new(),
             counter: 0,
             seg_vars: Vec::new(),
+            fused: Vec::new(),
         }
     }
 

@@ -20,6 +20,9 @@ impl Em<'_, '_> {
     }
 
     pub(crate) fn expr(&mut self, id: ExprId) -> Result<Val> {
+        if let Some(i) = self.fused.iter().position(|(e, _)| *e == id) {
+            return Ok(self.fused.swap_remove(i).1);
+        }
         let e = self
             .body
             .exprs
@@ -193,7 +196,16 @@ impl Em<'_, '_> {
         }
         match (v.shape, to_shape) {
             (Shape::F, Shape::T) => {
-                if v.vary {
+                if v.vary && self.mode == Mode::Gang {
+                    // the float in all three components, lane for lane (no per-lane closure)
+                    let id = self.bind(std::slice::from_ref(&v));
+                    let id = &id[0];
+                    Ok(Val::new(
+                        quote!(rt::gang::Lanes3::<GANG_W>::from_floats(#id, #id, #id)),
+                        Shape::T,
+                        true,
+                    ))
+                } else if v.vary {
                     self.map(Shape::T, &[v], span, |a| {
                         let a = &a[0];
                         quote!(rt::glam::Vec3::splat(#a))

@@ -44,9 +44,7 @@ fn scan(ts: TokenStream, call: Option<&str>, found: &mut Vec<String>) -> bool {
         match t {
             TokenTree::Group(g) => {
                 let callee = match i.checked_sub(1).map(|j| &toks[j]) {
-                    Some(TokenTree::Ident(f)) => {
-                        WHOLE_GRID_OK.iter().copied().find(|w| f == w)
-                    }
+                    Some(TokenTree::Ident(f)) => WHOLE_GRID_OK.iter().copied().find(|w| f == w),
                     _ => None,
                 };
                 if !scan(g.stream(), callee, found) {

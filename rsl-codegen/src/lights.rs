@@ -4,7 +4,7 @@
 
 use proc_macro2::{Ident, TokenStream};
 use quote::quote;
-use rsl_frontend::ir::{Arg, Block, ExprId, Illuminance};
+use rsl_frontend::ir::{Arg, Block, ExprId, ExprKind, Illuminance};
 use rsl_frontend::source::Span;
 
 use crate::em::{Em, Frame, Mode, Val};
@@ -297,5 +297,81 @@ impl Em<'_, '_> {
         })();
         self.frames.pop();
         r
+    }
+}
+
+impl Em<'_, '_> {
+    /// Lighting fusion: a statement of a fused loop that calls both `diffuse(N)` and
+    /// `specular(N, V, roughness)` with the same variable `N` (plastic and most of its
+    /// descendants) gets one `illum::diffuse_specular_gang` call before it, which goes over the
+    /// lights once for both sums; the two calls then read its results. The arguments are
+    /// evaluated before the statement rather than in place, which is the same because
+    /// expressions without output arguments have no effects (a statement with one is left
+    /// alone).
+    pub(crate) fn fuse_lighting(&mut self, root: ExprId) -> Result<()> {
+        if self.mode != Mode::Gang {
+            return Ok(());
+        }
+        let (mut diffuse, mut specular, mut outs) = (None, None, false);
+        let mut stack = vec![root];
+        while let Some(id) = stack.pop() {
+            let Some(e) = self.body.exprs.get(id.0 as usize) else { continue };
+            if let ExprKind::Builtin { builtin, args, .. } = &e.kind {
+                outs |= args.iter().any(|a| matches!(a, Arg::Out(_)));
+                let vals: Vec<ExprId> = args
+                    .iter()
+                    .filter_map(|a| if let Arg::Value(x) = a { Some(x) } else { None })
+                    .copied()
+                    .collect();
+                match (builtin.name, vals.as_slice()) {
+                    ("diffuse", [n]) if diffuse.is_none() => diffuse = Some((id, *n)),
+                    ("specular", [n, v, r]) if specular.is_none() => {
+                        specular = Some((id, *n, *v, *r))
+                    }
+                    _ => {}
+                }
+            }
+            stack.extend(crate::uses::children(self.body, id));
+        }
+        let (Some((d_id, dn)), Some((s_id, sn, v, r)), false) = (diffuse, specular, outs) else {
+            return Ok(());
+        };
+        let var = |e: ExprId| match self.body.exprs.get(e.0 as usize).map(|x| &x.kind) {
+            Some(ExprKind::Var(x)) => Some(*x),
+            _ => None,
+        };
+        if var(dn).is_none() || var(dn) != var(sn) {
+            return Ok(());
+        }
+        let span = self.span_of(d_id);
+        let ls = self.lightset_p(span)?;
+        let mut vals = Vec::new();
+        for e in [sn, v, r] {
+            let x = self.expr(e)?;
+            vals.push(self.as_float(x));
+        }
+        let uniform_r = !vals[2].vary;
+        let mut args = Vec::new();
+        for (i, x) in vals.iter().enumerate() {
+            let keep = x.vary || (uniform_r && i == 2);
+            args.push(if keep { x.ts.clone() } else { self.splat(x, span)? });
+        }
+        let ids = self.bind(
+            &args
+                .into_iter()
+                .enumerate()
+                .map(|(i, ts)| Val::new(ts, vals[i].shape, !(uniform_r && i == 2)))
+                .collect::<Vec<_>>(),
+        );
+        let f = if uniform_r {
+            names::ident("diffuse_specular_gang_uniform")
+        } else {
+            names::ident("diffuse_specular_gang")
+        };
+        let (d, s) = (self.fresh("diff"), self.fresh("spec"));
+        self.push(quote!(let (#d, #s) = rt::illum::#f::<GANG_W>(&#ls, __base #(, #ids)*);));
+        self.fused.push((d_id, Val::new(quote!(#d), Shape::T, true)));
+        self.fused.push((s_id, Val::new(quote!(#s), Shape::T, true)));
+        Ok(())
     }
 }

@@ -196,7 +196,16 @@ fn written_first(cx: &UnitCx, body: &Body, seg: &Seg, id: VarId) -> bool {
     false
 }
 
-fn segment(cx: &UnitCx, body: &Body, seg: &Seg) -> Result<TokenStream> {
+/// Whether `id` is a light's Cl, Ol or L that no segment before this one writes: its value is
+/// still the 0 a light grid starts with (`rt::light::LightShader::light`), so the segment
+/// starts from 0 rather than loading it.
+fn light_result_still_zero(cx: &UnitCx, prior: &[Seg], id: VarId) -> bool {
+    cx.kind == rsl_frontend::syntax::ast::ShaderKind::Light
+        && matches!(cx.store[id.0 as usize], Store::Global(f) if matches!(f, "cl" | "ol" | "l"))
+        && !prior.iter().any(|p| p.uses.writes.contains(&id))
+}
+
+fn segment(cx: &UnitCx, body: &Body, seg: &Seg, prior: &[Seg]) -> Result<TokenStream> {
     let span = cx.unit.span;
     let mode = match seg.kind {
         SegKind::Uniform => Mode::Uniform,
@@ -269,6 +278,7 @@ fn segment(cx: &UnitCx, body: &Body, seg: &Seg) -> Result<TokenStream> {
                 quote!(self.#f.wide(__n))
             }
             (_, Some(_), _) if written_first(cx, body, seg, id) => em.vzero(shape, span)?,
+            (_, Some(_), _) if light_result_still_zero(cx, prior, id) => em.vzero(shape, span)?,
             (_, Some(src), Mode::Gang) => quote!(<#ty>::load(&#src, __base)),
             (_, Some(src), _) => quote!(<#ty>::load(&#src, __n)),
             (_, None, _) => em.vzero(shape, span)?,
@@ -322,8 +332,8 @@ fn segment(cx: &UnitCx, body: &Body, seg: &Seg) -> Result<TokenStream> {
 pub(crate) fn entry_body(cx: &UnitCx, body: &Body, segs: &[Seg]) -> Result<TokenStream> {
     let pre = prelude(cx, segs)?;
     let mut parts = Vec::new();
-    for s in segs {
-        parts.push(segment(cx, body, s)?);
+    for (i, s) in segs.iter().enumerate() {
+        parts.push(segment(cx, body, s, &segs[..i])?);
     }
     let mut post = Vec::new();
     for (i, var) in cx.vars.iter().enumerate() {

@@ -32,10 +32,12 @@ impl Em<'_, '_> {
                 self.array_assign(*id, *value, *span)
             }
             Stmt::Assign { place, value, span } => {
+                self.fuse_lighting(*value)?;
                 let v = self.expr(*value)?;
                 self.assign(place, v, *span)
             }
             Stmt::Eval(e) => {
+                self.fuse_lighting(*e)?;
                 let v = self.expr(*e)?;
                 if v.shape != Shape::Void {
                     let ts = v.ts;

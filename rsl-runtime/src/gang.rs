@@ -57,7 +57,6 @@ pub struct Mask<const W: usize>([u32; W]);
 /// The word of a lane that is on.
 const ON: u32 = u32::MAX;
 
-
 /// `a` where the mask word `m` is on, `b` where it is off: bit operations, no branch.
 #[inline(always)]
 fn blend(m: u32, a: f32, b: f32) -> f32 {
@@ -225,6 +224,15 @@ impl<const W: usize> Lanes<W> {
         self.store_tail(dst, base, m);
     }
 
+    /// [`Lanes::store`] with every lane on.
+    #[inline(always)]
+    pub fn store_all(self, dst: &mut [f32], base: usize) {
+        match dst.get_mut(base..base + W) {
+            Some(d) => d.copy_from_slice(&self.0),
+            None => self.store_tail(dst, base, Mask::ALL),
+        }
+    }
+
     /// [`Lanes::store`] for a gang that runs past the end of `dst` (out of line: it is rare).
     #[cold]
     #[inline(never)]
@@ -334,6 +342,13 @@ impl<const W: usize> Lanes3<W> {
 
     #[inline(always)]
     pub fn store(self, dst: &mut Triples, base: usize, m: Mask<W>) {
+        if m.all() {
+            // one test of the mask for the three components
+            Lanes(self.x).store_all(&mut dst.x, base);
+            Lanes(self.y).store_all(&mut dst.y, base);
+            Lanes(self.z).store_all(&mut dst.z, base);
+            return;
+        }
         Lanes(self.x).store(&mut dst.x, base, m);
         Lanes(self.y).store(&mut dst.y, base, m);
         Lanes(self.z).store(&mut dst.z, base, m);
@@ -512,11 +527,7 @@ impl<const W: usize> Neg for Lanes3<W> {
     type Output = Lanes3<W>;
     #[inline(always)]
     fn neg(self) -> Lanes3<W> {
-        Lanes3 {
-            x: each(|l| -self.x[l]),
-            y: each(|l| -self.y[l]),
-            z: each(|l| -self.z[l]),
-        }
+        Lanes3 { x: each(|l| -self.x[l]), y: each(|l| -self.y[l]), z: each(|l| -self.z[l]) }
     }
 }
 

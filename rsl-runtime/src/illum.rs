@@ -23,6 +23,8 @@ pub struct LightSet {
     pub samples: Arc<Vec<LightSample>>,
     nondiffuse: Vec<bool>,
     nonspecular: Vec<bool>,
+    /// Whether any of the lights is ambient (else `ambient()` is 0 without a look).
+    any_ambient: bool,
 }
 
 fn flag(s: &LightSample, name: &str) -> bool {
@@ -33,7 +35,8 @@ impl LightSet {
     pub fn new(samples: Arc<Vec<LightSample>>) -> LightSet {
         let nondiffuse = samples.iter().map(|s| flag(s, "__nondiffuse")).collect();
         let nonspecular = samples.iter().map(|s| flag(s, "__nonspecular")).collect();
-        LightSet { samples, nondiffuse, nonspecular }
+        let any_ambient = samples.iter().any(LightSample::is_ambient);
+        LightSet { samples, nondiffuse, nonspecular, any_ambient }
     }
 
     pub fn iter(&self) -> impl Iterator<Item = &LightSample> {
@@ -86,7 +89,7 @@ fn get(t: &crate::grid::Triples, k: usize) -> Vec3 {
 /// L (toward the light), Cl and Ol of light `s` at point `k` (0 past the grid's end).
 #[inline]
 pub fn at(s: &LightSample, k: usize) -> (Vec3, Vec3, Vec3) {
-    (get(&s.l, k), get(&s.cl, k), get(&s.ol, k))
+    (-get(&s.light_l, k), get(&s.cl, k), get(&s.ol, k))
 }
 
 /// The lanes `base..base+W` of a light's L, Cl and Ol, and where it shines.
@@ -95,7 +98,7 @@ pub fn lanes<const W: usize>(
     s: &LightSample,
     base: usize,
 ) -> (Lanes3<W>, Lanes3<W>, Lanes3<W>, Mask<W>) {
-    let l = Lanes3::from_fn(|i| get(&s.l, base + i));
+    let l = -Lanes3::load(&s.light_l, base);
     let cl = Lanes3::from_fn(|i| get(&s.cl, base + i));
     let ol = Lanes3::from_fn(|i| get(&s.ol, base + i));
     (l, cl, ol, Mask::from_fn(|i| lit(s, base + i)))
@@ -103,7 +106,7 @@ pub fn lanes<const W: usize>(
 
 /// A light's L, Cl and Ol over the whole grid of `n` points, and where it shines.
 pub fn wide(s: &LightSample, n: usize) -> (Wide3, Wide3, Wide3, WideMask) {
-    let l = Wide3::from_fn(n, |k| get(&s.l, k));
+    let l = Wide3::from_fn(n, |k| -get(&s.light_l, k));
     let cl = Wide3::from_fn(n, |k| get(&s.cl, k));
     let ol = Wide3::from_fn(n, |k| get(&s.ol, k));
     (l, cl, ol, WideMask::from_fn(n, |k| lit(s, k)))
@@ -181,7 +184,7 @@ fn gang_light<const W: usize>(
         Emission::Ambient => return (Lanes3::splat(Vec3::ZERO), Lanes::splat(0.0), Mask::NONE),
         Emission::Lit(m) => Mask::load(&m[..m.len().min(s.cl.len())], base),
     };
-    let lu = Lanes3::load(&s.l, base).normalize();
+    let lu = (-Lanes3::load(&s.light_l, base)).normalize();
     let cos = lu.dot(n);
     (lu, cos, lit & cos.cmp(Lanes::splat(0.0), |d, z| d >= z))
 }
@@ -189,6 +192,9 @@ fn gang_light<const W: usize>(
 /// `ambient()` over the lanes `base..base+W`: the same sum as [`ambient_at`], light by light.
 pub fn ambient_gang<const W: usize>(set: &LightSet, base: usize) -> Lanes3<W> {
     let mut acc = Lanes3::splat(Vec3::ZERO);
+    if !set.any_ambient {
+        return acc;
+    }
     for s in set.iter().filter(|s| s.is_ambient()) {
         let cl = Lanes3::load(&s.cl, base);
         let inside = Mask::from_fn(|i| base + i < s.cl.len());
@@ -271,6 +277,61 @@ fn specular_sum<const W: usize>(
     acc
 }
 
+/// `(diffuse(n), specular(n, v, roughness))` over the lanes `base..base+W` in one pass over the
+/// lights, for a statement that calls both with the same normal (plastic): each light is
+/// loaded, normalized and tested against the hemisphere once for the two sums. The same values
+/// as [`diffuse_gang`] and [`specular_gang_uniform`], bit for bit.
+pub fn diffuse_specular_gang_uniform<const W: usize>(
+    set: &LightSet,
+    base: usize,
+    n: Lanes3<W>,
+    v: Lanes3<W>,
+    roughness: f32,
+) -> (Lanes3<W>, Lanes3<W>) {
+    let exponent = lighting::specular_exponent(roughness);
+    diffuse_specular_sum(set, base, n, v, |x| x.pow_uniform(exponent))
+}
+
+/// [`diffuse_specular_gang_uniform`] for a roughness that varies over the gang.
+pub fn diffuse_specular_gang<const W: usize>(
+    set: &LightSet,
+    base: usize,
+    n: Lanes3<W>,
+    v: Lanes3<W>,
+    roughness: Lanes<W>,
+) -> (Lanes3<W>, Lanes3<W>) {
+    let exponent = roughness.map(lighting::specular_exponent);
+    diffuse_specular_sum(set, base, n, v, |x| x.pow(exponent))
+}
+
+#[inline(always)]
+fn diffuse_specular_sum<const W: usize>(
+    set: &LightSet,
+    base: usize,
+    n: Lanes3<W>,
+    v: Lanes3<W>,
+    pow: impl Fn(Lanes<W>) -> Lanes<W>,
+) -> (Lanes3<W>, Lanes3<W>) {
+    let mut diff = Lanes3::splat(Vec3::ZERO);
+    let mut spec = Lanes3::splat(Vec3::ZERO);
+    for (i, s) in set.iter().enumerate() {
+        let (lu, cos, m) = gang_light::<W>(s, base, n);
+        if m.none() {
+            continue;
+        }
+        let cl = Lanes3::load(&s.cl, base);
+        if !set.nondiffuse[i] {
+            diff = Lanes3::select(m, diff + cl * cos, diff);
+        }
+        if !set.nonspecular[i] {
+            let h = (lu + v).normalize();
+            let t = cl * pow(n.dot(h).max(0.0));
+            spec = Lanes3::select(m, spec + t, spec);
+        }
+    }
+    (diff, spec)
+}
+
 /// `phong(n, v, size)` over the lanes `base..base+W` (the sum of [`phong_at`]).
 pub fn phong_gang<const W: usize>(
     set: &LightSet,
@@ -307,7 +368,7 @@ mod tests {
             light: 0,
             cl: Triples::splat(n, Vec3::new(1.0, 0.5, 0.25)),
             ol: Triples::splat(n, Vec3::ZERO),
-            l: Triples::from_fn(n, |k| l[k]),
+            light_l: Triples::from_fn(n, |k| -l[k]),
             emission: Emission::Lit(vec![true; n]),
             outputs: Vec::new(),
         }
@@ -334,15 +395,25 @@ mod tests {
         let diffuse = diffuse_gang(&set, 0, n);
         let phong = phong_gang(&set, 0, n, v, r * 40.0);
         let uniform = specular_gang_uniform(&set, 0, n, v, 0.3);
+        let (d2, s2) = diffuse_specular_gang_uniform(&set, 0, n, v, 0.3);
+        let (d3, s3) = diffuse_specular_gang(&set, 0, n, v, r);
+        // the normal facing the other way
+        let flipped = diffuse_gang(&set, 0, -n);
         for k in 0..8 {
             let one = specular_at(&set, k, n.lane(k), v.lane(k), r.0[k]);
             assert_eq!(bits(gang.lane(k)), bits(one), "specular, lane {k}");
             let one = diffuse_at(&set, k, n.lane(k));
             assert_eq!(bits(diffuse.lane(k)), bits(one), "diffuse, lane {k}");
+            let one = diffuse_at(&set, k, -n.lane(k));
+            assert_eq!(bits(flipped.lane(k)), bits(one), "diffuse of -N, lane {k}");
             let one = phong_at(&set, k, n.lane(k), v.lane(k), r.0[k] * 40.0);
             assert_eq!(bits(phong.lane(k)), bits(one), "phong, lane {k}");
             let one = specular_at(&set, k, n.lane(k), v.lane(k), 0.3);
             assert_eq!(bits(uniform.lane(k)), bits(one), "uniform specular, lane {k}");
+            assert_eq!(bits(s2.lane(k)), bits(one), "fused uniform specular, lane {k}");
+            assert_eq!(bits(d2.lane(k)), bits(diffuse.lane(k)), "fused diffuse, lane {k}");
+            assert_eq!(bits(s3.lane(k)), bits(gang.lane(k)), "fused specular, lane {k}");
+            assert_eq!(bits(d3.lane(k)), bits(diffuse.lane(k)), "fused diffuse (2), lane {k}");
         }
         // Lane 3: L = X and Y, N = (0.3, 0.2, 1) (diffuse takes N as given): Cl (0.3 + 0.2).
         let expect = Vec3::new(1.0, 0.5, 0.25) * 0.5;
@@ -350,6 +421,27 @@ mod tests {
         // Lane 2's first light is behind the surface: only the second (L = Y) counts there,
         // and with V = Z, N nearly Z, roughness 1e-6 (raised from -1) its highlight is 0.
         assert_eq!(gang.lane(2), Vec3::ZERO);
+    }
+
+    #[test]
+    fn fused_diffuse_and_specular_skip_the_lights_that_opt_out() {
+        // light 0: L = Z, not in diffuse; light 1: L = Y, not in specular
+        let mut a = sample(&[Vec3::Z; 8]);
+        a.outputs.push(("__nondiffuse".into(), Value::Float(1.0)));
+        let mut b = sample(&[Vec3::Y; 8]);
+        b.outputs.push(("__nonspecular".into(), Value::Float(1.0)));
+        let set = LightSet::new(Arc::new(vec![a, b]));
+        let n = Lanes3::<8>::splat(Vec3::new(0.0, 0.6, 0.8));
+        let v = Lanes3::<8>::splat(Vec3::Z);
+        let (d, s) = diffuse_specular_gang_uniform(&set, 0, n, v, 0.8);
+        assert_eq!(d, diffuse_gang(&set, 0, n));
+        assert_eq!(s, specular_gang_uniform(&set, 0, n, v, 0.8));
+        // diffuse sees light 1 only: Cl (Y . N) = Cl 0.6
+        let cl = Vec3::new(1.0, 0.5, 0.25);
+        assert!((d.lane(5) - cl * 0.6).abs().max_element() < 1e-6);
+        // specular sees light 0 only: H = Z, N . H = 0.8, exponent 8 / roughness = 10
+        let expect = cl * 0.8f32.powf(10.0);
+        assert!((s.lane(2) - expect).abs().max_element() < 1e-5, "{:?}", s.lane(2));
     }
 
     #[test]

@@ -15,7 +15,9 @@ use crate::value::Value;
 pub trait LightShader: Shader {
     /// Runs the light over `g`, whose `ps` holds the points being lit (and `p` the light's own
     /// position, the origin of its shader space). Fills `g.cl`, `g.ol` and `g.l` (pointing from
-    /// the light toward each point) and returns where the light shines.
+    /// the light toward each point) and returns where the light shines. `g.cl`, `g.ol` and
+    /// `g.l` are 0 when it is called (generated lights start from that rather than reading
+    /// them).
     fn light(&self, g: &mut Grid, ctx: &mut ShadeCtx) -> Emission;
 
     /// A copy with some parameters replaced, for `illuminance(..., "send:light:NAME", value)`.
@@ -72,8 +74,10 @@ pub struct LightSample {
     pub light: usize,
     pub cl: Triples,
     pub ol: Triples,
-    /// From the surface point toward the light (the negation of the light's own `L`).
-    pub l: Triples,
+    /// The light's own `L`, as the light left it: from the light toward the point. The
+    /// accessors of [`crate::illum`] give the surface's L, its negation (negated as it is
+    /// loaded, which costs nothing next to a pass over the grid).
+    pub light_l: Triples,
     pub emission: Emission,
     /// The light's parameters after it ran, for `light:NAME` message passing.
     pub outputs: Vec<(String, Value)>,
@@ -142,7 +146,7 @@ impl LightCache {
             // The samples' buffers go back too when nothing else holds them any more.
             if let Ok(samples) = Arc::try_unwrap(e.samples) {
                 for s in samples {
-                    pool::give3(s.l);
+                    pool::give3(s.light_l);
                     pool::give3(s.cl);
                     pool::give3(s.ol);
                 }
@@ -210,11 +214,10 @@ pub(crate) fn evaluate_lights(
         if lend {
             *ps = std::mem::take(&mut g.ps);
         }
-        let mut l = std::mem::take(&mut g.l);
-        negate(&mut l);
+        let light_l = std::mem::take(&mut g.l);
         let (cl, ol) = (std::mem::take(&mut g.cl), std::mem::take(&mut g.ol));
         recycle(g);
-        out.push(LightSample { light: index, cl, ol, l, emission, outputs });
+        out.push(LightSample { light: index, cl, ol, light_l, emission, outputs });
     }
     out
 }
@@ -278,15 +281,6 @@ fn recycle(g: Grid) {
     }
     for v in [g.s, g.t, g.u, g.v, g.du, g.dv] {
         pool::give(v);
-    }
-}
-
-/// Negates every component in place (the light's L, from the light, becomes the surface's L).
-fn negate(t: &mut Triples) {
-    for c in [&mut t.x, &mut t.y, &mut t.z] {
-        for v in c.iter_mut() {
-            *v = -*v;
-        }
     }
 }
 

@@ -188,7 +188,7 @@ impl ::rsl_runtime::shader::SurfaceShader for DerivInIf {
                 let __a1 = v1_d;
                 v0_Ci = ::rsl_runtime::gang::Lanes3::<
                     GANG_W,
-                >::from_fn(|__l| ::rsl_runtime::glam::Vec3::splat(__a1.0[__l]));
+                >::from_floats(__a1, __a1, __a1);
                 v0_Ci.store(&mut g.ci, __base, __tail);
             }
         }

@@ -180,7 +180,7 @@ impl ::rsl_runtime::shader::SurfaceShader for EarlyReturn {
                 let __a10 = v2__f_result;
                 v0_Ci = ::rsl_runtime::gang::Lanes3::<
                     GANG_W,
-                >::from_fn(|__l| ::rsl_runtime::glam::Vec3::splat(__a10.0[__l]));
+                >::from_floats(__a10, __a10, __a10);
                 v0_Ci.store(&mut g.ci, __base, __tail);
             }
         }

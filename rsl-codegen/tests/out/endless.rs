@@ -165,7 +165,7 @@ impl ::rsl_runtime::shader::SurfaceShader for Endless {
                 let __a5 = v1_x;
                 v0_Ci = ::rsl_runtime::gang::Lanes3::<
                     GANG_W,
-                >::from_fn(|__l| ::rsl_runtime::glam::Vec3::splat(__a5.0[__l]));
+                >::from_floats(__a5, __a5, __a5);
                 v0_Ci.store(&mut g.ci, __base, __tail);
             }
         }

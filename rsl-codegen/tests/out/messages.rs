@@ -256,9 +256,7 @@ impl ::rsl_runtime::shader::SurfaceShader for Messages {
                                 + ((v5__Cl
                                     * ::rsl_runtime::gang::Lanes3::<
                                         GANG_W,
-                                    >::from_fn(|__l| ::rsl_runtime::glam::Vec3::splat(
-                                        __a14.0[__l],
-                                    )))
+                                    >::from_floats(__a14, __a14, __a14))
                                     + ::rsl_runtime::gang::Lanes3::<
                                         GANG_W,
                                     >::from_fn(|__l| ::rsl_runtime::glam::Vec3::new(

@@ -304,7 +304,7 @@ impl ::rsl_runtime::shader::SurfaceShader for Params {
                 let __a1 = v1_result;
                 v5_Ci = ::rsl_runtime::gang::Lanes3::<
                     GANG_W,
-                >::from_fn(|__l| ::rsl_runtime::glam::Vec3::splat(__a1.0[__l]));
+                >::from_floats(__a1, __a1, __a1);
                 v1_result.store(&mut a1_result, __base, __tail);
                 v5_Ci.store(&mut g.ci, __base, __tail);
             }

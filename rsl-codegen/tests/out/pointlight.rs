@@ -239,12 +239,12 @@ impl ::rsl_runtime::light::LightShader for Pointlight {
                 let __tail = ::rsl_runtime::gang::Mask::<
                     GANG_W,
                 >::first(__n.saturating_sub(__base));
-                let mut v3_Cl: ::rsl_runtime::gang::Lanes3<GANG_W> = <::rsl_runtime::gang::Lanes3<
+                let mut v3_Cl: ::rsl_runtime::gang::Lanes3<GANG_W> = ::rsl_runtime::gang::Lanes3::<
                     GANG_W,
-                >>::load(&g.cl, __base);
-                let mut v4_L: ::rsl_runtime::gang::Lanes3<GANG_W> = <::rsl_runtime::gang::Lanes3<
+                >::splat(::rsl_runtime::glam::Vec3::ZERO);
+                let mut v4_L: ::rsl_runtime::gang::Lanes3<GANG_W> = ::rsl_runtime::gang::Lanes3::<
                     GANG_W,
-                >>::load(&g.l, __base);
+                >::splat(::rsl_runtime::glam::Vec3::ZERO);
                 let __L1 = (::rsl_runtime::gang::Lanes3::<GANG_W>::load(&g.ps, __base)
                     - v2_from);
                 let mut __m2 = __tail;
@@ -257,9 +257,7 @@ impl ::rsl_runtime::light::LightShader for Pointlight {
                         ((::rsl_runtime::glam::Vec3::splat(v0_intensity) * v1_lightcolor)
                             / ::rsl_runtime::gang::Lanes3::<
                                 GANG_W,
-                            >::from_fn(|__l| ::rsl_runtime::glam::Vec3::splat(
-                                __a3.0[__l],
-                            ))),
+                            >::from_floats(__a3, __a3, __a3)),
                         v3_Cl,
                     );
                 }

@@ -224,7 +224,7 @@ impl ::rsl_runtime::shader::SurfaceShader for Straight {
                 v4_Ci = (v1_tint
                     * ::rsl_runtime::gang::Lanes3::<
                         GANG_W,
-                    >::from_fn(|__l| ::rsl_runtime::glam::Vec3::splat(__a1.0[__l])));
+                    >::from_floats(__a1, __a1, __a1));
                 v5_Oi = v6_Os;
                 v4_Ci.store(&mut g.ci, __base, __tail);
                 v5_Oi.store(&mut g.oi, __base, __tail);

@@ -224,12 +224,12 @@ impl ::rsl_runtime::light::LightShader for Sun {
                 let mut v2_shade: ::rsl_runtime::gang::Lanes<GANG_W> = <::rsl_runtime::gang::Lanes<
                     GANG_W,
                 >>::load(&a2_shade, __base);
-                let mut v3_Cl: ::rsl_runtime::gang::Lanes3<GANG_W> = <::rsl_runtime::gang::Lanes3<
+                let mut v3_Cl: ::rsl_runtime::gang::Lanes3<GANG_W> = ::rsl_runtime::gang::Lanes3::<
                     GANG_W,
-                >>::load(&g.cl, __base);
-                let mut v4_L: ::rsl_runtime::gang::Lanes3<GANG_W> = <::rsl_runtime::gang::Lanes3<
+                >::splat(::rsl_runtime::glam::Vec3::ZERO);
+                let mut v4_L: ::rsl_runtime::gang::Lanes3<GANG_W> = ::rsl_runtime::gang::Lanes3::<
                     GANG_W,
-                >>::load(&g.l, __base);
+                >::splat(::rsl_runtime::glam::Vec3::ZERO);
                 let __L1 = ::rsl_runtime::gang::Lanes3::<GANG_W>::splat(v0_dir);
                 let mut __m2 = __tail;
                 __m2.mark(&mut __lit, __base);

@@ -173,7 +173,7 @@ impl ::rsl_runtime::shader::SurfaceShader for UniformLoop {
                 let __a4 = v2_acc;
                 v0_Ci = ::rsl_runtime::gang::Lanes3::<
                     GANG_W,
-                >::from_fn(|__l| ::rsl_runtime::glam::Vec3::splat(__a4.0[__l]));
+                >::from_floats(__a4, __a4, __a4);
                 v0_Ci.store(&mut g.ci, __base, __tail);
             }
         }

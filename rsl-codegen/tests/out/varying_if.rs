@@ -171,7 +171,7 @@ impl ::rsl_runtime::shader::SurfaceShader for VaryingIf {
                 let __a7 = v1_x;
                 v0_Ci = ::rsl_runtime::gang::Lanes3::<
                     GANG_W,
-                >::from_fn(|__l| ::rsl_runtime::glam::Vec3::splat(__a7.0[__l]));
+                >::from_floats(__a7, __a7, __a7);
                 v0_Ci.store(&mut g.ci, __base, __tail);
             }
         }
