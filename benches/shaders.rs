@@ -5,7 +5,8 @@
 //! - `fbm`: a uniform loop of 6 octaves of noise (benches/shaders/fbm.sl);
 //! - `mandel`: a varying while loop of up to 64 steps (benches/shaders/mandel.sl).
 //!
-//! Before timing, each pair is run once and must agree to 1e-4 on the grid.
+//! Before timing, each pair is run once and must agree to 1e-4 on the grid. With `RSL_PAIRED`
+//! set, each pair is also timed in alternating rounds for its ratio (support/paired.rs).
 
 use std::sync::Arc;
 
@@ -20,6 +21,9 @@ use rsl::shaders::{distantlight, plastic, pointlight, stucco};
 
 #[path = "ceilings/mod.rs"]
 mod ceilings;
+
+#[path = "support/paired.rs"]
+mod paired;
 
 mod fbm {
     rsl::include_rsl!("benches/shaders/fbm.sl");
@@ -109,6 +113,12 @@ fn bench_plastic(c: &mut Criterion) {
         group.bench_function(BenchmarkId::new("ceiling", format!("{n}x{n}")), |b| {
             b.iter(|| ceilings::plastic::shade(&ceiling, &mut h))
         });
+        paired::measure(
+            &format!("plastic_2lights/{n}x{n}"),
+            n * n,
+            || shader.surface(&mut g, &mut ShadeCtx::new(&SERVICES, &lights)),
+            || ceilings::plastic::shade(&ceiling, &mut h),
+        );
     }
     group.finish();
 }
@@ -146,6 +156,12 @@ fn bench_stucco(c: &mut Criterion) {
         group.bench_function(BenchmarkId::new("ceiling", format!("{n}x{n}")), |b| {
             b.iter(|| run_ceiling(&mut h))
         });
+        paired::measure(
+            &format!("stucco_plastic/{n}x{n}"),
+            n * n,
+            || run_generated(&mut g),
+            || run_ceiling(&mut h),
+        );
     }
     group.finish();
 }
@@ -171,6 +187,12 @@ fn bench_fbm(c: &mut Criterion) {
         group.bench_function(BenchmarkId::new("ceiling", format!("{n}x{n}")), |b| {
             b.iter(|| ceilings::fbm::shade(&ceiling, &mut h))
         });
+        paired::measure(
+            &format!("fbm_6_octaves/{n}x{n}"),
+            n * n,
+            || shader.surface(&mut g, &mut ShadeCtx::standalone()),
+            || ceilings::fbm::shade(&ceiling, &mut h),
+        );
     }
     group.finish();
 }
@@ -196,6 +218,12 @@ fn bench_mandel(c: &mut Criterion) {
         group.bench_function(BenchmarkId::new("ceiling", format!("{n}x{n}")), |b| {
             b.iter(|| ceilings::mandel::shade(&ceiling, &mut h))
         });
+        paired::measure(
+            &format!("mandel_64/{n}x{n}"),
+            n * n,
+            || shader.surface(&mut g, &mut ShadeCtx::standalone()),
+            || ceilings::mandel::shade(&ceiling, &mut h),
+        );
     }
     group.finish();
 }
