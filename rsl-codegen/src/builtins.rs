@@ -521,6 +521,9 @@ impl Em<'_, '_> {
     /// A varying global read straight from the grid (the implicit `Ng` of `faceforward`).
     pub(crate) fn grid_global(&self, field: &str, shape: Shape, span: Span) -> Result<Val> {
         self.need_varying(span)?;
+        if self.gang_light && field == "ps" && shape == Shape::T {
+            return Ok(Val::new(quote!(__ps), shape, true));
+        }
         let f = crate::names::ident(field);
         let ts = match (self.mode, shape) {
             (Mode::Gang, Shape::T) => quote!(rt::gang::Lanes3::<GANG_W>::load(&g.#f, __base)),

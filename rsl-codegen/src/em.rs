@@ -91,6 +91,17 @@ pub(crate) mod syn_label {
     }
 }
 
+/// What a light set of a fused loop is for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum LightsFor {
+    /// `illuminance` at the grid's own varying global of this name: the lights evaluated over
+    /// the grid.
+    Illuminance(&'static str),
+    /// The lighting shadeops at P: the lights' gang forms when they all have one
+    /// (`rt::illum::LightSet::for_lighting`).
+    Lighting,
+}
+
 pub(crate) struct Em<'c, 'a> {
     pub cx: &'c UnitCx<'a>,
     pub body: &'a Body,
@@ -100,9 +111,9 @@ pub(crate) struct Em<'c, 'a> {
     pub regions: Vec<RegionFrame>,
     /// Inside an illuminance body: the current light sample.
     pub light: Option<Ident>,
-    /// Light sets this segment evaluates before its loop: (grid field of the position, whether
-    /// the light cache is refreshed first, name).
-    pub lightsets: Vec<(&'static str, bool, Ident)>,
+    /// Light sets this segment makes before its loop: (what they are for, whether the light
+    /// cache is refreshed first, name).
+    pub lightsets: Vec<(LightsFor, bool, Ident)>,
     /// Statements emitted so far in the current block.
     pub out: Vec<TokenStream>,
     counter: u32,
@@ -111,6 +122,9 @@ pub(crate) struct Em<'c, 'a> {
     /// Calls of the statement being emitted whose value is already computed (lighting fusion,
     /// `Em::fuse_lighting`): the call and its value.
     pub fused: Vec<(rsl_frontend::ir::ExprId, Val)>,
+    /// Emitting a light's gang form (`crate::gang_form`): Ps is the gang `__ps`, and the lanes
+    /// lit gather in `__lit_m`.
+    pub gang_light: bool,
 }
 
 impl<'c, 'a> Em<'c, 'a> {
@@ -133,6 +147,7 @@ impl<'c, 'a> Em<'c, 'a> {
             counter: 0,
             seg_vars: Vec::new(),
             fused: Vec::new(),
+            gang_light: false,
         }
     }
 

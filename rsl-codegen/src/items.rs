@@ -429,7 +429,12 @@ fn defaults(unit: &Unit, ps: &[PInfo]) -> Result<TokenStream> {
 }
 
 /// The entry point of the shader's type.
-pub(crate) fn entry(cx: &UnitCx, tname: &Ident, body_ts: TokenStream) -> Result<TokenStream> {
+pub(crate) fn entry(
+    cx: &UnitCx,
+    tname: &Ident,
+    body_ts: TokenStream,
+    gang_form: Option<TokenStream>,
+) -> Result<TokenStream> {
     // After the body: the results that hold NaN or an infinity warn (rt::results).
     let site = cx.site_lit(cx.unit.span);
     let check = |globals: &[&str]| quote!(rt::results::check(ctx, #site, g, &[#(#globals),*]););
@@ -482,6 +487,8 @@ pub(crate) fn entry(cx: &UnitCx, tname: &Ident, body_ts: TokenStream) -> Result<
                 }
                 ::std::boxed::Box::new(s)
             }
+
+            #gang_form
         )
     } else {
         quote!()
@@ -497,7 +504,7 @@ pub(crate) fn entry(cx: &UnitCx, tname: &Ident, body_ts: TokenStream) -> Result<
     ))
 }
 
-fn has_light_statement(unit: &Unit) -> bool {
+pub(crate) fn has_light_statement(unit: &Unit) -> bool {
     fn block(b: &rsl_frontend::ir::Block) -> bool {
         b.stmts.iter().any(|s| match s {
             Stmt::Illuminate { .. } | Stmt::Solar { .. } => true,

@@ -55,6 +55,7 @@ pub mod crate_emit;
 mod em;
 mod error;
 mod expr;
+mod gang_form;
 mod grid_reads;
 mod items;
 mod lights;
@@ -136,7 +137,8 @@ fn unit_tokens(
     let tname = names::type_name(&unit.name);
     let info = items::info(unit, kind)?;
     let params = items::param_items(unit, &tname)?;
-    let entry = items::entry(&cx, &tname, run)?;
+    let gang_form = gang_form::gang_form(&cx, body, &segs, !items::has_light_statement(unit))?;
+    let entry = items::entry(&cx, &tname, run, gang_form)?;
     let variant = match kind {
         ShaderKind::Surface => quote!(Surface),
         ShaderKind::Displacement => quote!(Displacement),

@@ -7,7 +7,7 @@ use quote::quote;
 use rsl_frontend::ir::{Arg, Block, ExprId, ExprKind, Illuminance};
 use rsl_frontend::source::Span;
 
-use crate::em::{Em, Frame, Mode, Val};
+use crate::em::{Em, Frame, LightsFor, Mode, Val};
 use crate::error::{EmitError, Result};
 use crate::names;
 use crate::shape::Shape;
@@ -18,13 +18,18 @@ impl Em<'_, '_> {
     /// cache is cleared and the lights run again for a set of its own, in source order with
     /// the segment's other sets.
     fn lightset_at_field(&mut self, field: &'static str, refresh: bool) -> Ident {
+        self.lightset_for(LightsFor::Illuminance(field), refresh)
+    }
+
+    /// The light set of this segment for `what` (one per purpose, unless refreshed).
+    fn lightset_for(&mut self, what: LightsFor, refresh: bool) -> Ident {
         if !refresh {
-            if let Some((_, _, id)) = self.lightsets.iter().find(|(f, _, _)| *f == field) {
+            if let Some((_, _, id)) = self.lightsets.iter().find(|(f, _, _)| *f == what) {
                 return id.clone();
             }
         }
         let id = self.fresh("ls");
-        self.lightsets.push((field, refresh, id.clone()));
+        self.lightsets.push((what, refresh, id.clone()));
         id
     }
 
@@ -45,7 +50,7 @@ impl Em<'_, '_> {
     /// The light set the lighting shadeops use: at P.
     fn lightset_p(&mut self, span: Span) -> Result<Ident> {
         if self.mode == Mode::Gang {
-            return Ok(self.lightset_at_field("p", false));
+            return Ok(self.lightset_for(LightsFor::Lighting, false));
         }
         if self.mode != Mode::Grid {
             return Err(EmitError::internal("lighting in uniform code"));
@@ -113,7 +118,7 @@ impl Em<'_, '_> {
         } else {
             names::ident(&format!("{name}_gang"))
         };
-        Ok(Val::new(quote!(rt::illum::#f::<GANG_W>(&#ls, __base #(, #ids)*)), Shape::T, true))
+        Ok(Val::new(quote!(rt::illum::#f(&#ls, __base #(, #ids)*)), Shape::T, true))
     }
 
     /// The cone test of a light direction `l` (a bound lane value) as a mask, or the current
@@ -280,6 +285,7 @@ impl Em<'_, '_> {
             None => exec,
         };
         let mark = match self.mode {
+            _ if self.gang_light => quote!(__lit_m = __lit_m | #m;),
             Mode::Grid => quote!(#m.mark(&mut __lit);),
             _ => quote!(#m.mark(&mut __lit, __base);),
         };
@@ -369,7 +375,7 @@ impl Em<'_, '_> {
             names::ident("diffuse_specular_gang")
         };
         let (d, s) = (self.fresh("diff"), self.fresh("spec"));
-        self.push(quote!(let (#d, #s) = rt::illum::#f::<GANG_W>(&#ls, __base #(, #ids)*);));
+        self.push(quote!(let (#d, #s) = rt::illum::#f(&#ls, __base #(, #ids)*);));
         self.fused.push((d_id, Val::new(quote!(#d), Shape::T, true)));
         self.fused.push((s_id, Val::new(quote!(#s), Shape::T, true)));
         Ok(())

@@ -37,7 +37,7 @@ pub(crate) fn uty(shape: Shape) -> TokenStream {
     }
 }
 
-fn var_shape(cx: &UnitCx, id: VarId, span: Span) -> Result<Shape> {
+pub(crate) fn var_shape(cx: &UnitCx, id: VarId, span: Span) -> Result<Shape> {
     let var = cx.var(id)?;
     if var.ty.is_array() {
         return Err(EmitError::unsupported("arrays", span));
@@ -68,7 +68,7 @@ fn to_current(
 }
 
 /// Declarations at the top of the entry point.
-fn prelude(cx: &UnitCx, segs: &[Seg]) -> Result<Vec<TokenStream>> {
+pub(crate) fn prelude(cx: &UnitCx, segs: &[Seg]) -> Result<Vec<TokenStream>> {
     let span = cx.unit.span;
     let site = cx.site_lit(span);
     let mut out = Vec::new();
@@ -205,7 +205,7 @@ fn light_result_still_zero(cx: &UnitCx, prior: &[Seg], id: VarId) -> bool {
         && !prior.iter().any(|p| p.uses.writes.contains(&id))
 }
 
-fn segment(cx: &UnitCx, body: &Body, seg: &Seg, prior: &[Seg]) -> Result<TokenStream> {
+pub(crate) fn segment(cx: &UnitCx, body: &Body, seg: &Seg, prior: &[Seg]) -> Result<TokenStream> {
     let span = cx.unit.span;
     let mode = match seg.kind {
         SegKind::Uniform => Mode::Uniform,
@@ -294,10 +294,16 @@ fn segment(cx: &UnitCx, body: &Body, seg: &Seg, prior: &[Seg]) -> Result<TokenSt
     let lightsets: Vec<TokenStream> = em
         .lightsets
         .iter()
-        .map(|(field, refresh, id)| {
-            let f = names::ident(field);
+        .map(|(what, refresh, id)| {
             let refresh = if *refresh { quote!(ctx.refresh_lights();) } else { quote!() };
-            quote!(#refresh let #id = rt::illum::LightSet::new(ctx.light_samples(g, &g.#f, &[]));)
+            let set = match what {
+                crate::em::LightsFor::Illuminance(field) => {
+                    let f = names::ident(field);
+                    quote!(rt::illum::LightSet::new(ctx.light_samples(g, &g.#f, &[])))
+                }
+                crate::em::LightsFor::Lighting => quote!(rt::illum::LightSet::for_lighting(ctx, g)),
+            };
+            quote!(#refresh let #id = #set;)
         })
         .collect();
     if mode == Mode::Grid {

@@ -10,21 +10,43 @@ use std::sync::Arc;
 use glam::Vec3;
 
 use crate::context::ShadeCtx;
-use crate::gang::{Lanes, Lanes3, Mask};
-use crate::light::{Emission, LightSample, category_matches};
+use crate::gang::{Lanes, Lanes3, Mask, WIDTH as W};
+use crate::grid::{Grid, Triples};
+use crate::light::{Emission, GangForm, LightSample, category_matches};
 use crate::ops::geometry::normalize;
 use crate::ops::lighting;
 use crate::value::Value;
 use crate::wide::{Wide3, WideMask};
 
-/// The lights evaluated for one set of shaded points, with their opt-out flags.
-#[derive(Clone, Debug)]
+/// The lights for one set of shaded points, with their opt-out flags: evaluated over the
+/// grid (`samples`), or, for the lighting shadeops of a fused loop when every light has a gang
+/// form ([`LightSet::for_lighting`]), evaluated gang by gang as the shadeops ask.
 pub struct LightSet {
+    /// The lights evaluated over the grid (empty for a set of gang forms).
     pub samples: Arc<Vec<LightSample>>,
+    /// The lights' gang forms and the shaded points (a copy of the grid's P).
+    gang: Option<(Vec<GangForm>, Triples)>,
     nondiffuse: Vec<bool>,
     nonspecular: Vec<bool>,
     /// Whether any of the lights is ambient (else `ambient()` is 0 without a look).
     any_ambient: bool,
+}
+
+impl Drop for LightSet {
+    fn drop(&mut self) {
+        if let Some((_, ps)) = self.gang.take() {
+            crate::pool::give3(ps);
+        }
+    }
+}
+
+impl std::fmt::Debug for LightSet {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("LightSet")
+            .field("samples", &self.samples.len())
+            .field("gang_forms", &self.gang.as_ref().map(|(g, _)| g.len()))
+            .finish()
+    }
 }
 
 fn flag(s: &LightSample, name: &str) -> bool {
@@ -36,7 +58,69 @@ impl LightSet {
         let nondiffuse = samples.iter().map(|s| flag(s, "__nondiffuse")).collect();
         let nonspecular = samples.iter().map(|s| flag(s, "__nonspecular")).collect();
         let any_ambient = samples.iter().any(LightSample::is_ambient);
-        LightSet { samples, nondiffuse, nonspecular, any_ambient }
+        LightSet { samples, gang: None, nondiffuse, nonspecular, any_ambient }
+    }
+
+    /// The lights of `ctx` for the lighting shadeops (`ambient`, `diffuse`, `specular`,
+    /// `phong`) of a fused loop over `g`, at its P: their gang forms when every light has one
+    /// (no light grids: each gang evaluates them in registers), else evaluated over the grid
+    /// and cached as [`ShadeCtx::light_samples`] does.
+    pub fn for_lighting(ctx: &mut ShadeCtx, g: &Grid) -> LightSet {
+        let lights = ctx.lights;
+        let saved = ctx.shader_space;
+        let mut forms = Vec::with_capacity(lights.len());
+        for inst in lights {
+            ctx.shader_space = inst.shader_space;
+            match inst.shader.gang_form(ctx) {
+                Some(f) => forms.push(f),
+                None => break,
+            }
+        }
+        ctx.shader_space = saved;
+        if forms.len() < lights.len() {
+            return LightSet::new(ctx.light_samples(g, &g.p, &[]));
+        }
+        let param = |inst: &crate::light::LightInstance, name: &str| matches!(inst.shader.get_param(name), Some(Value::Float(f)) if f != 0.0);
+        LightSet {
+            samples: Arc::new(Vec::new()),
+            nondiffuse: lights.iter().map(|l| param(l, "__nondiffuse")).collect(),
+            nonspecular: lights.iter().map(|l| param(l, "__nonspecular")).collect(),
+            any_ambient: forms.iter().any(|f| f.ambient),
+            gang: Some((forms, crate::pool::copy3(&g.p))),
+        }
+    }
+
+    /// How many lights the set has.
+    pub fn len(&self) -> usize {
+        match &self.gang {
+            Some((forms, _)) => forms.len(),
+            None => self.samples.len(),
+        }
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Light `i` over the lanes `base..base+W`: the surface's L (toward the light), Cl, the
+    /// lanes lit (none for an ambient light, none past the grid's end), and whether it is
+    /// ambient.
+    #[inline(always)]
+    fn gang_sample(&self, i: usize, base: usize) -> (Lanes3<W>, Lanes3<W>, Mask<W>, bool) {
+        if let Some((forms, ps)) = &self.gang {
+            let f = &forms[i];
+            let (l, cl, lit) = f.light.shine(Lanes3::load(ps, base));
+            let inside = Mask::first(ps.len().saturating_sub(base));
+            let lit = if f.ambient { Mask::NONE } else { lit & inside };
+            return (-l, Lanes3::select(inside, cl, Lanes3::splat(Vec3::ZERO)), lit, f.ambient);
+        }
+        let s = &self.samples[i];
+        let cl = Lanes3::load(&s.cl, base);
+        let lit = match &s.emission {
+            Emission::Ambient => return (Lanes3::splat(Vec3::ZERO), cl, Mask::NONE, true),
+            Emission::Lit(m) => Mask::load(&m[..m.len().min(s.cl.len())], base),
+        };
+        (-Lanes3::load(&s.light_l, base), cl, lit, false)
     }
 
     pub fn iter(&self) -> impl Iterator<Item = &LightSample> {
@@ -171,34 +255,33 @@ pub fn phong_at(set: &LightSet, k: usize, n: Vec3, v: Vec3, size: f32) -> Vec3 {
     acc
 }
 
-/// A light over the lanes `base..base+W`: the unit vector toward it (`normalize(L)`), the
-/// cosine `normalize(L) . n`, and the lanes it shines on that lie in the hemisphere around `n`
-/// (none for an ambient light, none past the grid's end).
+/// Light `i` over the lanes `base..base+W`, as the lighting shadeops read it: the unit
+/// vector toward it (`normalize(L)`), the cosine `normalize(L) . n`, the lanes it shines on
+/// that lie in the hemisphere around `n`, and Cl.
 #[inline(always)]
-fn gang_light<const W: usize>(
-    s: &LightSample,
+fn gang_light(
+    set: &LightSet,
+    i: usize,
     base: usize,
     n: Lanes3<W>,
-) -> (Lanes3<W>, Lanes<W>, Mask<W>) {
-    let lit = match &s.emission {
-        Emission::Ambient => return (Lanes3::splat(Vec3::ZERO), Lanes::splat(0.0), Mask::NONE),
-        Emission::Lit(m) => Mask::load(&m[..m.len().min(s.cl.len())], base),
-    };
-    let lu = (-Lanes3::load(&s.light_l, base)).normalize();
+) -> (Lanes3<W>, Lanes<W>, Mask<W>, Lanes3<W>) {
+    let (l, cl, lit, _) = set.gang_sample(i, base);
+    let lu = l.normalize();
     let cos = lu.dot(n);
-    (lu, cos, lit & cos.cmp(Lanes::splat(0.0), |d, z| d >= z))
+    (lu, cos, lit & cos.cmp(Lanes::splat(0.0), |d, z| d >= z), cl)
 }
 
 /// `ambient()` over the lanes `base..base+W`: the same sum as [`ambient_at`], light by light.
-pub fn ambient_gang<const W: usize>(set: &LightSet, base: usize) -> Lanes3<W> {
+pub fn ambient_gang(set: &LightSet, base: usize) -> Lanes3<W> {
     let mut acc = Lanes3::splat(Vec3::ZERO);
     if !set.any_ambient {
         return acc;
     }
-    for s in set.iter().filter(|s| s.is_ambient()) {
-        let cl = Lanes3::load(&s.cl, base);
-        let inside = Mask::from_fn(|i| base + i < s.cl.len());
-        acc = Lanes3::select(inside, acc + cl, acc);
+    for i in 0..set.len() {
+        let (_, cl, _, ambient) = set.gang_sample(i, base);
+        if ambient {
+            acc = acc + cl;
+        }
     }
     acc
 }
@@ -209,24 +292,23 @@ pub fn ambient_gang<const W: usize>(set: &LightSet, base: usize) -> Lanes3<W> {
 
 /// `diffuse(n)` over the lanes `base..base+W`: the sum of [`diffuse_at`], in the same order
 /// (so the same values), light by light over the whole gang.
-pub fn diffuse_gang<const W: usize>(set: &LightSet, base: usize, n: Lanes3<W>) -> Lanes3<W> {
+pub fn diffuse_gang(set: &LightSet, base: usize, n: Lanes3<W>) -> Lanes3<W> {
     let mut acc = Lanes3::splat(Vec3::ZERO);
-    for (i, s) in set.iter().enumerate() {
+    for i in 0..set.len() {
         if set.nondiffuse[i] {
             continue;
         }
-        let (_, cos, m) = gang_light::<W>(s, base, n);
+        let (_, cos, m, cl) = gang_light(set, i, base, n);
         if m.none() {
             continue;
         }
-        let t = Lanes3::load(&s.cl, base) * cos;
-        acc = Lanes3::select(m, acc + t, acc);
+        acc = Lanes3::select(m, acc + cl * cos, acc);
     }
     acc
 }
 
 /// `specular(n, v, roughness)` over the lanes `base..base+W` (the sum of [`specular_at`]).
-pub fn specular_gang<const W: usize>(
+pub fn specular_gang(
     set: &LightSet,
     base: usize,
     n: Lanes3<W>,
@@ -235,12 +317,12 @@ pub fn specular_gang<const W: usize>(
 ) -> Lanes3<W> {
     // The exponent depends on the point only: once per gang, not once per light.
     let exponent = roughness.map(lighting::specular_exponent);
-    specular_sum(set, base, n, v, |x| x.pow(exponent))
+    lit_sums(set, base, n, v, false, |x| x.pow(exponent)).1
 }
 
 /// [`specular_gang`] for a roughness that is the same for the whole grid: the exponent, and
 /// what `pow` works out from the exponent alone, once.
-pub fn specular_gang_uniform<const W: usize>(
+pub fn specular_gang_uniform(
     set: &LightSet,
     base: usize,
     n: Lanes3<W>,
@@ -248,40 +330,14 @@ pub fn specular_gang_uniform<const W: usize>(
     roughness: f32,
 ) -> Lanes3<W> {
     let exponent = lighting::specular_exponent(roughness);
-    specular_sum(set, base, n, v, |x| x.pow_uniform(exponent))
-}
-
-/// The sum over the lights of `Cl * pow(max(0, N . H), exponent)`; `pow` raises to the
-/// exponent.
-#[inline(always)]
-fn specular_sum<const W: usize>(
-    set: &LightSet,
-    base: usize,
-    n: Lanes3<W>,
-    v: Lanes3<W>,
-    pow: impl Fn(Lanes<W>) -> Lanes<W>,
-) -> Lanes3<W> {
-    let mut acc = Lanes3::splat(Vec3::ZERO);
-    for (i, s) in set.iter().enumerate() {
-        if set.nonspecular[i] {
-            continue;
-        }
-        let (lu, _, m) = gang_light::<W>(s, base, n);
-        if m.none() {
-            continue;
-        }
-        let h = (lu + v).normalize();
-        let t = Lanes3::load(&s.cl, base) * pow(n.dot(h).max(0.0));
-        acc = Lanes3::select(m, acc + t, acc);
-    }
-    acc
+    lit_sums(set, base, n, v, false, |x| x.pow_uniform(exponent)).1
 }
 
 /// `(diffuse(n), specular(n, v, roughness))` over the lanes `base..base+W` in one pass over the
 /// lights, for a statement that calls both with the same normal (plastic): each light is
 /// loaded, normalized and tested against the hemisphere once for the two sums. The same values
 /// as [`diffuse_gang`] and [`specular_gang_uniform`], bit for bit.
-pub fn diffuse_specular_gang_uniform<const W: usize>(
+pub fn diffuse_specular_gang_uniform(
     set: &LightSet,
     base: usize,
     n: Lanes3<W>,
@@ -289,11 +345,11 @@ pub fn diffuse_specular_gang_uniform<const W: usize>(
     roughness: f32,
 ) -> (Lanes3<W>, Lanes3<W>) {
     let exponent = lighting::specular_exponent(roughness);
-    diffuse_specular_sum(set, base, n, v, |x| x.pow_uniform(exponent))
+    lit_sums(set, base, n, v, true, |x| x.pow_uniform(exponent))
 }
 
 /// [`diffuse_specular_gang_uniform`] for a roughness that varies over the gang.
-pub fn diffuse_specular_gang<const W: usize>(
+pub fn diffuse_specular_gang(
     set: &LightSet,
     base: usize,
     n: Lanes3<W>,
@@ -301,29 +357,35 @@ pub fn diffuse_specular_gang<const W: usize>(
     roughness: Lanes<W>,
 ) -> (Lanes3<W>, Lanes3<W>) {
     let exponent = roughness.map(lighting::specular_exponent);
-    diffuse_specular_sum(set, base, n, v, |x| x.pow(exponent))
+    lit_sums(set, base, n, v, true, |x| x.pow(exponent))
 }
 
+/// The sums over the lights of `Cl * (normalize(L) . N)` (when `with_diffuse`) and of
+/// `Cl * pow(max(0, N . H), exponent)`; `pow` raises to the exponent.
 #[inline(always)]
-fn diffuse_specular_sum<const W: usize>(
+fn lit_sums(
     set: &LightSet,
     base: usize,
     n: Lanes3<W>,
     v: Lanes3<W>,
+    with_diffuse: bool,
     pow: impl Fn(Lanes<W>) -> Lanes<W>,
 ) -> (Lanes3<W>, Lanes3<W>) {
     let mut diff = Lanes3::splat(Vec3::ZERO);
     let mut spec = Lanes3::splat(Vec3::ZERO);
-    for (i, s) in set.iter().enumerate() {
-        let (lu, cos, m) = gang_light::<W>(s, base, n);
+    for i in 0..set.len() {
+        let (diffuse, specular) = (with_diffuse && !set.nondiffuse[i], !set.nonspecular[i]);
+        if !diffuse && !specular {
+            continue;
+        }
+        let (lu, cos, m, cl) = gang_light(set, i, base, n);
         if m.none() {
             continue;
         }
-        let cl = Lanes3::load(&s.cl, base);
-        if !set.nondiffuse[i] {
+        if diffuse {
             diff = Lanes3::select(m, diff + cl * cos, diff);
         }
-        if !set.nonspecular[i] {
+        if specular {
             let h = (lu + v).normalize();
             let t = cl * pow(n.dot(h).max(0.0));
             spec = Lanes3::select(m, spec + t, spec);
@@ -333,7 +395,7 @@ fn diffuse_specular_sum<const W: usize>(
 }
 
 /// `phong(n, v, size)` over the lanes `base..base+W` (the sum of [`phong_at`]).
-pub fn phong_gang<const W: usize>(
+pub fn phong_gang(
     set: &LightSet,
     base: usize,
     n: Lanes3<W>,
@@ -342,16 +404,15 @@ pub fn phong_gang<const W: usize>(
 ) -> Lanes3<W> {
     let r = Lanes3::<W>::from_fn(|k| lighting::phong_reflection(n.lane(k), v.lane(k)));
     let mut acc = Lanes3::splat(Vec3::ZERO);
-    for (i, s) in set.iter().enumerate() {
+    for i in 0..set.len() {
         if set.nonspecular[i] {
             continue;
         }
-        let (lu, _, m) = gang_light::<W>(s, base, n);
+        let (lu, _, m, cl) = gang_light(set, i, base, n);
         if m.none() {
             continue;
         }
-        let t = Lanes3::load(&s.cl, base) * r.dot(lu).max(0.0).pow(size);
-        acc = Lanes3::select(m, acc + t, acc);
+        acc = Lanes3::select(m, acc + cl * r.dot(lu).max(0.0).pow(size), acc);
     }
     acc
 }

@@ -6,6 +6,7 @@ use std::sync::Arc;
 use glam::{Mat4, Vec3};
 
 use crate::context::ShadeCtx;
+use crate::gang::{Lanes3, Mask, WIDTH};
 use crate::grid::{Grid, Triples};
 use crate::pool;
 use crate::shader::Shader;
@@ -31,6 +32,41 @@ pub trait LightShader: Shader {
     fn grid_fields(&self) -> Option<&'static [&'static str]> {
         None
     }
+
+    /// The light's gang form for the grid now being shaded (`ctx.shader_space` is the
+    /// light's), when it has one; `None`, the default, when it runs only on light grids.
+    /// Generated lights have one when their code is uniform code followed by one fused loop
+    /// that reads no global but Ps and sets only L and Cl, with no output parameters, no
+    /// `random()` and nothing that can warn: then the lighting shadeops of a surface's fused
+    /// loop evaluate it gang by gang, in registers, instead of on a light grid.
+    fn gang_form(&self, ctx: &mut ShadeCtx) -> Option<GangForm> {
+        let _ = ctx;
+        None
+    }
+}
+
+/// A light evaluated one gang at a time: given the points being lit (`Ps`), the light's own
+/// L (from the light toward each point, as on a light grid), Cl, and the lanes lit (inside
+/// `illuminate`/`solar`; none for an ambient light).
+pub trait GangLight: Send + Sync {
+    fn shine(&self, ps: Lanes3<WIDTH>) -> (Lanes3<WIDTH>, Lanes3<WIDTH>, Mask<WIDTH>);
+}
+
+impl<F> GangLight for F
+where
+    F: Fn(Lanes3<WIDTH>) -> (Lanes3<WIDTH>, Lanes3<WIDTH>, Mask<WIDTH>) + Send + Sync,
+{
+    #[inline]
+    fn shine(&self, ps: Lanes3<WIDTH>) -> (Lanes3<WIDTH>, Lanes3<WIDTH>, Mask<WIDTH>) {
+        self(ps)
+    }
+}
+
+/// What [`LightShader::gang_form`] gives: the light for one grid, and whether it is ambient
+/// (its code runs no `illuminate` or `solar`).
+pub struct GangForm {
+    pub light: Box<dyn GangLight>,
+    pub ambient: bool,
 }
 
 /// Where a light evaluation shines.

@@ -18,10 +18,13 @@ fn bad_floats(a: &[f32]) -> (usize, Option<usize>) {
     (n, a.iter().position(|x| !x.is_finite()))
 }
 
-/// Whether any of `a` is NaN or infinite: the magnitude's bits above those of `f32::MAX`,
-/// or-ed over the slice with no branch (one vector compare per four values).
+/// Whether any of `a` is NaN or infinite, with integer operations only (they vectorize on
+/// every x86-64): a magnitude whose exponent bits are all ones (inf, NaN) carries into the
+/// top bit when one is added to its exponent; no finite magnitude does.
 fn any_bad(a: &[f32]) -> bool {
-    a.iter().fold(false, |bad, x| bad | ((x.to_bits() & 0x7fff_ffff) as i32 > 0x7f7f_ffff))
+    let carry =
+        a.iter().fold(0u32, |acc, x| acc | (x.to_bits() & 0x7fff_ffff).wrapping_add(1 << 23));
+    carry & (1 << 31) != 0
 }
 
 /// The same for triples: points with a non-finite component.

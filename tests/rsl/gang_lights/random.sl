@@ -1,0 +1,7 @@
+// random() in the loop: its seed comes from the grid.
+light random(float intensity = 1;)
+{
+    illuminate(point "camera" (0, 0, 0)) {
+        Cl = intensity * random();
+    }
+}
