@@ -15,7 +15,10 @@ use rsl::runtime::light::{Emission, LightInstance, LightShader};
 use rsl::runtime::services::DefaultServices;
 use rsl::runtime::shader::{Shader, SurfaceShader};
 use rsl::runtime::value::{ParamError, Value};
-use rsl::shaders::{ambientlight, distantlight, matte, metal, plastic, pointlight, spotlight};
+use rsl::shaders::{
+    ambientlight, directionallight, distantlight, matte, metal, plastic, pointlight,
+    simplepointlight, spotlight,
+};
 
 /// A light that hides its gang form: it runs on light grids only.
 struct GridOnly(Box<dyn LightShader>);
@@ -44,10 +47,10 @@ impl LightShader for GridOnly {
     }
 }
 
-/// The four standard lights, placed so that each lights the test grid (P = (u, v, 1))
-/// differently: a point light off to one side, the spotlight's cone over part of the grid.
-fn lights(grid_only: [bool; 4]) -> Vec<LightInstance> {
-    let make: [(Box<dyn LightShader>, Mat4); 4] = [
+/// The lights of shaders/, placed so that each lights the test grid (P = (u, v, 1))
+/// differently: point lights off to the sides, the spotlight's cone over part of the grid.
+fn lights(grid_only: [bool; 6]) -> Vec<LightInstance> {
+    let make: [(Box<dyn LightShader>, Mat4); 6] = [
         (
             Box::new(pointlight::Pointlight::default()),
             Mat4::from_translation(Vec3::new(0.8, -0.3, -1.0)),
@@ -55,6 +58,11 @@ fn lights(grid_only: [bool; 4]) -> Vec<LightInstance> {
         (Box::new(spotlight::Spotlight::default()), Mat4::IDENTITY),
         (Box::new(distantlight::Distantlight::default()), Mat4::from_rotation_x(0.4)),
         (Box::new(ambientlight::Ambientlight::default()), Mat4::IDENTITY),
+        (
+            Box::new(simplepointlight::Simplepointlight::default()),
+            Mat4::from_translation(Vec3::new(-0.5, 1.5, 0.2)),
+        ),
+        (Box::new(directionallight::Directionallight::default()), Mat4::from_rotation_y(-0.3)),
     ];
     make.into_iter()
         .zip(grid_only)
@@ -87,9 +95,9 @@ fn gang_forms_and_light_grids_give_the_same_bits() {
         ("metal", Box::new(metal::Metal::default())),
     ];
     for (name, s) in &surfaces {
-        let gangs = shade(s.as_ref(), &lights([false; 4]));
-        let grids = shade(s.as_ref(), &lights([true; 4]));
-        let mixed = shade(s.as_ref(), &lights([false, true, false, false]));
+        let gangs = shade(s.as_ref(), &lights([false; 6]));
+        let grids = shade(s.as_ref(), &lights([true; 6]));
+        let mixed = shade(s.as_ref(), &lights([false, true, false, false, false, false]));
         assert_eq!(bits(&gangs), bits(&grids), "{name}: gang forms vs light grids");
         assert_eq!(bits(&mixed), bits(&grids), "{name}: one light without a gang form");
         // the lights reach the surface, and the spotlight's cone leaves points out
@@ -102,7 +110,7 @@ fn gang_forms_and_light_grids_give_the_same_bits() {
 fn the_spotlight_cone_shows_in_the_gang_form() {
     // The spotlight alone (a cone of 30 degrees around +z from the origin): points with
     // u^2 + v^2 > tan^2(30 degrees) = 1/3 get nothing from diffuse().
-    let only_spot: Vec<LightInstance> = lights([false; 4]).into_iter().skip(1).take(1).collect();
+    let only_spot: Vec<LightInstance> = lights([false; 6]).into_iter().skip(1).take(1).collect();
     let mut g = Grid::test_grid(13, 7);
     let surface = matte::Matte::default();
     surface.surface(&mut g, &mut ShadeCtx::new(&DefaultServices, &only_spot));
@@ -125,7 +133,14 @@ fn has_gang_form(file: &str) -> bool {
 
 #[test]
 fn which_lights_have_a_gang_form() {
-    for light in ["pointlight", "spotlight", "distantlight", "ambientlight"] {
+    for light in [
+        "pointlight",
+        "spotlight",
+        "distantlight",
+        "ambientlight",
+        "simplepointlight",
+        "directionallight",
+    ] {
         assert!(has_gang_form(&format!("shaders/{light}.sl")), "{light}");
     }
     // an output parameter, Ol, random() and printf in the loop each rule it out
@@ -134,4 +149,31 @@ fn which_lights_have_a_gang_form() {
     }
     // a surface has none
     assert!(!has_gang_form("shaders/plastic.sl"));
+}
+
+#[test]
+fn a_point_lights_position_is_converted_from_its_shader_space_once() {
+    // pointlight's `from` defaults to point "shader" (0, 0, 0): with the light's shader space
+    // moved by T, the light sits at T (not at 2T), in gang form and on light grids alike.
+    // matte (Kd = 1, Ka = 1, Cs = Os = 1) then gives Cl (normalize(L) . Nf) = (L . Nf) / |L|^3
+    // with L = T - P and Nf = (0, 0, -1) facing the eye at the origin.
+    let t = Vec3::new(0.8, -0.3, -1.0);
+    for hide in [false, true] {
+        let light: Box<dyn LightShader> = Box::new(pointlight::Pointlight::default());
+        let shader: Arc<dyn LightShader> =
+            if hide { Arc::new(GridOnly(light)) } else { Arc::from(light) };
+        let lights = [LightInstance::new(shader, Mat4::from_translation(t))];
+        let mut g = Grid::test_grid(5, 4);
+        matte::Matte::default().surface(&mut g, &mut ShadeCtx::new(&DefaultServices, &lights));
+        for k in 0..g.len() {
+            let p = Vec3::new(g.u[k], g.v[k], 1.0);
+            let l = t - p;
+            let expect = l.dot(Vec3::new(0.0, 0.0, -1.0)) / l.length().powi(3);
+            let got = g.ci.get(k);
+            assert!(
+                (got - Vec3::splat(expect)).abs().max_element() < 1e-5,
+                "{k}: {got} vs {expect}"
+            );
+        }
+    }
 }

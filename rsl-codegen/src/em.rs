@@ -125,6 +125,9 @@ pub(crate) struct Em<'c, 'a> {
     /// Emitting a light's gang form (`crate::gang_form`): Ps is the gang `__ps`, and the lanes
     /// lit gather in `__lit_m`.
     pub gang_light: bool,
+    /// Statements that depend on nothing the segment computes (the matrices of named spaces),
+    /// placed before its loop instead of in every gang.
+    pub hoisted: Vec<TokenStream>,
 }
 
 impl<'c, 'a> Em<'c, 'a> {
@@ -148,6 +151,7 @@ impl<'c, 'a> Em<'c, 'a> {
             seg_vars: Vec::new(),
             fused: Vec::new(),
             gang_light: false,
+            hoisted: Vec::new(),
         }
     }
 
@@ -160,6 +164,17 @@ impl<'c, 'a> Em<'c, 'a> {
     pub(crate) fn fresh_label(&mut self, what: &str) -> syn_label::Label {
         self.counter += 1;
         syn_label::Label(format!("{}{}", what, self.counter))
+    }
+
+    /// A statement that depends on nothing the segment computes: before the loop of a fused
+    /// segment (once per grid rather than once per gang), in place elsewhere. A lookup moved
+    /// there may warn (an unknown space) even if the code that needs it runs for no point.
+    pub(crate) fn push_invariant(&mut self, ts: TokenStream) {
+        if self.mode == Mode::Gang {
+            self.hoisted.push(ts);
+        } else {
+            self.push(ts);
+        }
     }
 
     pub(crate) fn push(&mut self, ts: TokenStream) {

@@ -355,7 +355,7 @@ impl Em<'_, '_> {
         match base {
             BaseType::Color => {
                 let cs = self.fresh("cs");
-                self.push(quote!(let #cs = rt::spaces::color_space(ctx, #space, #site);));
+                self.push_invariant(quote!(let #cs = rt::spaces::color_space(ctx, #space, #site);));
                 self.map(Shape::T, &[v], span, |a| {
                     let a = &a[0];
                     quote!(rt::spaces::to_rgb(#cs, #a))
@@ -363,7 +363,17 @@ impl Em<'_, '_> {
             }
             BaseType::Point | BaseType::Vector | BaseType::Normal => {
                 let m = self.fresh("sp");
-                self.push(quote!(let #m = rt::spaces::to_current(ctx, #space, #site);));
+                self.push_invariant(quote!(let #m = rt::spaces::to_current(ctx, #space, #site);));
+                if base == BaseType::Normal {
+                    let nm = self.fresh("nm");
+                    self.push_invariant(
+                        quote!(let #nm = rt::spaces::normal_matrix(ctx, #m, #site);),
+                    );
+                    return self.map(Shape::T, &[v], span, |a| {
+                        let a = &a[0];
+                        quote!(rt::ops::matrix::transform_normal_by(#nm, #a))
+                    });
+                }
                 self.transform_by(base, quote!(#m), v, site, span)
             }
             BaseType::Matrix => {

@@ -43,7 +43,7 @@ pub(crate) fn gang_form(
     if pre.iter().chain(&parts).any(|ts| uses_any(ts, &["g", "__seed"])) {
         return Ok(None);
     }
-    let Some((loads, stmts)) = gang_body(cx, body, gang)? else { return Ok(None) };
+    let Some((loads, stmts, hoisted)) = gang_body(cx, body, gang)? else { return Ok(None) };
     let closure = quote!(#(#loads)* #(#stmts)*);
     if uses_any(&closure, &NOT_IN_THE_LOOP) {
         return Ok(None);
@@ -63,6 +63,7 @@ pub(crate) fn gang_form(
         ) -> ::std::option::Option<rt::light::GangForm> {
             #(#pre)*
             #(#parts)*
+            #(#hoisted)*
             let __light = move |__ps: rt::gang::Lanes3<GANG_W>| {
                 let __base = 0usize;
                 let __tail = rt::gang::Mask::<GANG_W>::ALL;
@@ -78,13 +79,14 @@ pub(crate) fn gang_form(
     )))
 }
 
-/// The loads and statements of the fused loop's body for one gang, or `None` when the loop
-/// uses something a gang form does not have.
+/// The loads and statements of the fused loop's body for one gang, and what goes before the
+/// loop, or `None` when the loop uses something a gang form does not have.
+#[allow(clippy::type_complexity)]
 fn gang_body(
     cx: &UnitCx,
     body: &Body,
     seg: &Seg,
-) -> Result<Option<(Vec<TokenStream>, Vec<TokenStream>)>> {
+) -> Result<Option<(Vec<TokenStream>, Vec<TokenStream>, Vec<TokenStream>)>> {
     let mut em = Em::new(cx, body, Mode::Gang);
     em.gang_light = true;
     em.seg_vars = seg.uses.all().collect();
@@ -113,7 +115,10 @@ fn gang_body(
         };
         loads.push(quote!(let mut #local: #ty = #init;));
     }
-    Ok(Some((loads, std::mem::take(&mut em.out))))
+    if em.hoisted.iter().any(|ts| uses_any(ts, &["g", "__seed", "self"])) {
+        return Ok(None);
+    }
+    Ok(Some((loads, std::mem::take(&mut em.out), std::mem::take(&mut em.hoisted))))
 }
 
 /// Whether `ts` uses one of the identifiers `names`.

@@ -320,8 +320,10 @@ pub(crate) fn segment(cx: &UnitCx, body: &Body, seg: &Seg, prior: &[Seg]) -> Res
     } else {
         (quote!(let __saved = (#(#restore.clone(),)*);), quote!((#(#restore,)*) = __saved.clone();))
     };
+    let hoisted = &em.hoisted;
     Ok(quote!({
         #(#lightsets)*
+        #(#hoisted)*
         #save
         for __gi in 0..rt::exec::gang_count(__n, GANG_W) {
             let __base = __gi * GANG_W;
