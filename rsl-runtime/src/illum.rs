@@ -272,6 +272,7 @@ fn gang_light(
 }
 
 /// `ambient()` over the lanes `base..base+W`: the same sum as [`ambient_at`], light by light.
+#[inline]
 pub fn ambient_gang(set: &LightSet, base: usize) -> Lanes3<W> {
     let mut acc = Lanes3::splat(Vec3::ZERO);
     if !set.any_ambient {
@@ -292,6 +293,7 @@ pub fn ambient_gang(set: &LightSet, base: usize) -> Lanes3<W> {
 
 /// `diffuse(n)` over the lanes `base..base+W`: the sum of [`diffuse_at`], in the same order
 /// (so the same values), light by light over the whole gang.
+#[inline]
 pub fn diffuse_gang(set: &LightSet, base: usize, n: Lanes3<W>) -> Lanes3<W> {
     let mut acc = Lanes3::splat(Vec3::ZERO);
     for i in 0..set.len() {
@@ -308,6 +310,7 @@ pub fn diffuse_gang(set: &LightSet, base: usize, n: Lanes3<W>) -> Lanes3<W> {
 }
 
 /// `specular(n, v, roughness)` over the lanes `base..base+W` (the sum of [`specular_at`]).
+#[inline]
 pub fn specular_gang(
     set: &LightSet,
     base: usize,
@@ -322,6 +325,7 @@ pub fn specular_gang(
 
 /// [`specular_gang`] for a roughness that is the same for the whole grid: the exponent, and
 /// what `pow` works out from the exponent alone, once.
+#[inline]
 pub fn specular_gang_uniform(
     set: &LightSet,
     base: usize,
@@ -395,6 +399,7 @@ fn lit_sums(
 }
 
 /// `phong(n, v, size)` over the lanes `base..base+W` (the sum of [`phong_at`]).
+#[inline]
 pub fn phong_gang(
     set: &LightSet,
     base: usize,
