@@ -556,7 +556,13 @@ impl Em<'_, '_> {
             }
             _ => return Err(EmitError::unsupported("varying matrix values", span)),
         };
-        self.push(quote!(let #id = #m;));
+        // Named by literals only: the same matrix for the whole grid, looked up once.
+        let named = |v: &Val| v.shape == Shape::S && v.lit.is_some();
+        if spec.iter().all(named) {
+            self.push_invariant(quote!(let #id = #m;));
+        } else {
+            self.push(quote!(let #id = #m;));
+        }
         Ok(quote!(#id))
     }
 
