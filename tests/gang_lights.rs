@@ -144,7 +144,7 @@ fn which_lights_have_a_gang_form() {
         assert!(has_gang_form(&format!("shaders/{light}.sl")), "{light}");
     }
     // an output parameter, Ol, random() and printf in the loop each rule it out
-    for light in ["output_param", "sets_ol", "random", "printf"] {
+    for light in ["output_param", "sets_ol", "uses_random", "uses_printf"] {
         assert!(!has_gang_form(&format!("tests/rsl/gang_lights/{light}.sl")), "{light}");
     }
     // a surface has none
