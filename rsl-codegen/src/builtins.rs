@@ -89,12 +89,7 @@ impl Em<'_, '_> {
         if !whole_gang {
             return self.call(shape, vals, span, f);
         }
-        let mut spread = Vec::new();
-        for v in vals {
-            let ts = if v.vary { v.ts.clone() } else { self.splat(v, span)? };
-            spread.push(Val::new(ts, v.shape, true));
-        }
-        let ids = self.bind(&spread);
+        let ids = self.gang_args(vals, false, span)?;
         let g = crate::names::ident(name);
         Ok(Val::new(quote!(rt::gang_ops::#g(#(#ids),*)), shape, true))
     }

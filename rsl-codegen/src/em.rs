@@ -333,6 +333,24 @@ impl<'c, 'a> Em<'c, 'a> {
     }
 
     /// Binds values to fresh locals (in order), returning the names.
+    /// Binds the arguments of a call over a whole gang: varying ones as they are, uniform ones
+    /// spread over the lanes, except the last when `keep_last_uniform` (the `_uniform` forms of
+    /// the runtime take that one as a scalar).
+    pub(crate) fn gang_args(
+        &mut self,
+        vals: &[Val],
+        keep_last_uniform: bool,
+        span: Span,
+    ) -> Result<Vec<Ident>> {
+        let mut args = Vec::with_capacity(vals.len());
+        for (i, v) in vals.iter().enumerate() {
+            let scalar = keep_last_uniform && i + 1 == vals.len();
+            let ts = if v.vary || scalar { v.ts.clone() } else { self.splat(v, span)? };
+            args.push(Val::new(ts, v.shape, !scalar));
+        }
+        Ok(self.bind(&args))
+    }
+
     pub(crate) fn bind(&mut self, vals: &[Val]) -> Vec<Ident> {
         vals.iter()
             .map(|v| {

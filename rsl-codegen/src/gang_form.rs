@@ -6,7 +6,7 @@
 //! the light gang by gang, in registers, instead of on a light grid. Any other light has no
 //! gang form (the trait's default) and runs on light grids only.
 
-use proc_macro2::{TokenStream, TokenTree};
+use proc_macro2::TokenStream;
 use quote::quote;
 use rsl_frontend::ir::Body;
 use rsl_frontend::syntax::ast::ShaderKind;
@@ -16,6 +16,7 @@ use crate::error::Result;
 use crate::names;
 use crate::plan::{Seg, SegKind};
 use crate::store::Store;
+use crate::tokens::uses_any;
 use crate::unit::UnitCx;
 
 /// Identifiers the closure must not use: it has no grid, no context, no shader and no seed.
@@ -119,13 +120,4 @@ fn gang_body(
         return Ok(None);
     }
     Ok(Some((loads, std::mem::take(&mut em.out), std::mem::take(&mut em.hoisted))))
-}
-
-/// Whether `ts` uses one of the identifiers `names`.
-fn uses_any(ts: &TokenStream, names: &[&str]) -> bool {
-    ts.clone().into_iter().any(|t| match t {
-        TokenTree::Ident(id) => names.iter().any(|n| id == *n),
-        TokenTree::Group(g) => uses_any(&g.stream(), names),
-        _ => false,
-    })
 }

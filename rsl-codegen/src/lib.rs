@@ -69,6 +69,7 @@ mod run;
 mod shape;
 mod stmt;
 mod store;
+mod tokens;
 mod unit;
 mod uses;
 

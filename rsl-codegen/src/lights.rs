@@ -97,22 +97,7 @@ impl Em<'_, '_> {
     /// exponent once.
     fn lighting_gang(&mut self, name: &str, ls: &Ident, vals: &[Val], span: Span) -> Result<Val> {
         let uniform_last = name == "specular" && vals.last().is_some_and(|v| !v.vary);
-        let mut args = Vec::new();
-        for (i, v) in vals.iter().enumerate() {
-            let keep = v.vary || (uniform_last && i + 1 == vals.len());
-            args.push(if keep { v.ts.clone() } else { self.splat(v, span)? });
-        }
-        let ids = self.bind(
-            &args
-                .into_iter()
-                .zip(vals)
-                .enumerate()
-                .map(|(i, (ts, v))| {
-                    let vary = !(uniform_last && i + 1 == vals.len());
-                    Val::new(ts, v.shape, vary)
-                })
-                .collect::<Vec<_>>(),
-        );
+        let ids = self.gang_args(vals, uniform_last, span)?;
         let f = if uniform_last {
             names::ident("specular_gang_uniform")
         } else {
@@ -357,18 +342,7 @@ impl Em<'_, '_> {
             vals.push(self.as_float(x));
         }
         let uniform_r = !vals[2].vary;
-        let mut args = Vec::new();
-        for (i, x) in vals.iter().enumerate() {
-            let keep = x.vary || (uniform_r && i == 2);
-            args.push(if keep { x.ts.clone() } else { self.splat(x, span)? });
-        }
-        let ids = self.bind(
-            &args
-                .into_iter()
-                .enumerate()
-                .map(|(i, ts)| Val::new(ts, vals[i].shape, !(uniform_r && i == 2)))
-                .collect::<Vec<_>>(),
-        );
+        let ids = self.gang_args(&vals, uniform_r, span)?;
         let f = if uniform_r {
             names::ident("diffuse_specular_gang_uniform")
         } else {

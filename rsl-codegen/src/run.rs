@@ -384,7 +384,8 @@ pub(crate) fn entry_body(cx: &UnitCx, body: &Body, segs: &[Seg]) -> Result<Token
         quote!()
     };
     // The seed of `random` (it reads P, u and v: a light grid has them only when it is needed).
-    let uses_seed = pre.iter().chain(&parts).chain(&post).any(mentions_seed);
+    let uses_seed =
+        pre.iter().chain(&parts).chain(&post).any(|ts| crate::tokens::uses_any(ts, &["__seed"]));
     let seed = if uses_seed { quote!(let __seed = rt::exec::grid_seed(g);) } else { quote!() };
     Ok(quote!(
         let __n = g.len();
@@ -394,13 +395,4 @@ pub(crate) fn entry_body(cx: &UnitCx, body: &Body, segs: &[Seg]) -> Result<Token
         #(#parts)*
         #(#post)*
     ))
-}
-
-/// Whether `ts` uses the identifier `__seed`.
-fn mentions_seed(ts: &TokenStream) -> bool {
-    ts.clone().into_iter().any(|t| match t {
-        proc_macro2::TokenTree::Ident(id) => id == "__seed",
-        proc_macro2::TokenTree::Group(g) => mentions_seed(&g.stream()),
-        _ => false,
-    })
 }
