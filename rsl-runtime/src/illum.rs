@@ -102,15 +102,29 @@ impl LightSet {
         self.len() == 0
     }
 
-    /// Light `i` over the lanes `base..base+W`: the surface's L (toward the light), Cl, the
-    /// lanes lit (none for an ambient light, none past the grid's end), and whether it is
-    /// ambient.
+    /// What every light of a set of gang forms needs of the gang at `base`, worked out once
+    /// for all of them: the shaded points and the lanes inside the grid. `None` for lights
+    /// evaluated over the grid.
     #[inline(always)]
-    fn gang_sample(&self, i: usize, base: usize) -> (Lanes3<W>, Lanes3<W>, Mask<W>, bool) {
-        if let Some((forms, ps)) = &self.gang {
+    fn gang_at(&self, base: usize) -> GangAt {
+        self.gang
+            .as_ref()
+            .map(|(_, ps)| (Lanes3::load(ps, base), Mask::first(ps.len().saturating_sub(base))))
+    }
+
+    /// Light `i` over the lanes `base..base+W` (`at` = [`LightSet::gang_at`]`(base)`): the
+    /// surface's L (toward the light), Cl, the lanes lit (none for an ambient light, none past
+    /// the grid's end), and whether it is ambient.
+    #[inline(always)]
+    fn gang_sample(
+        &self,
+        i: usize,
+        base: usize,
+        at: GangAt,
+    ) -> (Lanes3<W>, Lanes3<W>, Mask<W>, bool) {
+        if let (Some((forms, _)), Some((ps, inside))) = (&self.gang, at) {
             let f = &forms[i];
-            let (l, cl, lit) = f.light.shine(Lanes3::load(ps, base));
-            let inside = Mask::first(ps.len().saturating_sub(base));
+            let (l, cl, lit) = f.light.shine(ps);
             let lit = if f.ambient { Mask::NONE } else { lit & inside };
             return (-l, Lanes3::select(inside, cl, Lanes3::splat(Vec3::ZERO)), lit, f.ambient);
         }
@@ -127,6 +141,9 @@ impl LightSet {
         self.samples.iter()
     }
 }
+
+/// The shaded points of a gang and its lanes inside the grid ([`LightSet::gang_at`]).
+type GangAt = Option<(Lanes3<W>, Mask<W>)>;
 
 /// Whether the direction `l` lies within the cone around `axis` whose half-angle has cosine
 /// `cos_angle`. A zero `l` or `axis` counts as inside; a half-angle of PI or more (cosine -1)
@@ -183,8 +200,7 @@ pub fn lanes<const W: usize>(
     base: usize,
 ) -> (Lanes3<W>, Lanes3<W>, Lanes3<W>, Mask<W>) {
     let l = -Lanes3::load(&s.light_l, base);
-    let cl = Lanes3::from_fn(|i| get(&s.cl, base + i));
-    let ol = Lanes3::from_fn(|i| get(&s.ol, base + i));
+    let (cl, ol) = (Lanes3::load(&s.cl, base), Lanes3::load(&s.ol, base));
     (l, cl, ol, Mask::from_fn(|i| lit(s, base + i)))
 }
 
@@ -263,9 +279,10 @@ fn gang_light(
     set: &LightSet,
     i: usize,
     base: usize,
+    at: GangAt,
     n: Lanes3<W>,
 ) -> (Lanes3<W>, Lanes<W>, Mask<W>, Lanes3<W>) {
-    let (l, cl, lit, _) = set.gang_sample(i, base);
+    let (l, cl, lit, _) = set.gang_sample(i, base, at);
     let lu = l.normalize();
     let cos = lu.dot(n);
     (lu, cos, lit & cos.cmp(Lanes::splat(0.0), |d, z| d >= z), cl)
@@ -278,8 +295,9 @@ pub fn ambient_gang(set: &LightSet, base: usize) -> Lanes3<W> {
     if !set.any_ambient {
         return acc;
     }
+    let at = set.gang_at(base);
     for i in 0..set.len() {
-        let (_, cl, _, ambient) = set.gang_sample(i, base);
+        let (_, cl, _, ambient) = set.gang_sample(i, base, at);
         if ambient {
             acc = acc + cl;
         }
@@ -296,11 +314,12 @@ pub fn ambient_gang(set: &LightSet, base: usize) -> Lanes3<W> {
 #[inline]
 pub fn diffuse_gang(set: &LightSet, base: usize, n: Lanes3<W>) -> Lanes3<W> {
     let mut acc = Lanes3::splat(Vec3::ZERO);
+    let at = set.gang_at(base);
     for i in 0..set.len() {
         if set.nondiffuse[i] {
             continue;
         }
-        let (_, cos, m, cl) = gang_light(set, i, base, n);
+        let (_, cos, m, cl) = gang_light(set, i, base, at, n);
         if m.none() {
             continue;
         }
@@ -377,12 +396,13 @@ fn lit_sums(
 ) -> (Lanes3<W>, Lanes3<W>) {
     let mut diff = Lanes3::splat(Vec3::ZERO);
     let mut spec = Lanes3::splat(Vec3::ZERO);
+    let at = set.gang_at(base);
     for i in 0..set.len() {
         let (diffuse, specular) = (with_diffuse && !set.nondiffuse[i], !set.nonspecular[i]);
         if !diffuse && !specular {
             continue;
         }
-        let (lu, cos, m, cl) = gang_light(set, i, base, n);
+        let (lu, cos, m, cl) = gang_light(set, i, base, at, n);
         if m.none() {
             continue;
         }
@@ -409,11 +429,12 @@ pub fn phong_gang(
 ) -> Lanes3<W> {
     let r = Lanes3::<W>::from_fn(|k| lighting::phong_reflection(n.lane(k), v.lane(k)));
     let mut acc = Lanes3::splat(Vec3::ZERO);
+    let at = set.gang_at(base);
     for i in 0..set.len() {
         if set.nonspecular[i] {
             continue;
         }
-        let (lu, _, m, cl) = gang_light(set, i, base, n);
+        let (lu, _, m, cl) = gang_light(set, i, base, at, n);
         if m.none() {
             continue;
         }

@@ -260,10 +260,11 @@ pub(crate) fn evaluate_lights(
 
 /// The grid a light runs on, but for Ps (the shaded points, which the caller puts in): P = the
 /// light's position (the origin of its shader space), Cl = Ol = L = 0 to start, and the
-/// surface's geometry (N, Ng, dPdu, dPdv, u, v, du, dv, s, t) and uniforms. The globals a light shader cannot read (Cs, Os, I, Ci,
-/// Oi, dPdtime: see the checker's light globals) are left empty rather than copied (a load
-/// from them would give 0), as are the fields the light does not read (`fields`, see
-/// [`LightShader::grid_fields`]); no output parameters of the surface come along.
+/// surface's geometry (N, Ng, dPdu, dPdv, u, v, du, dv, s, t) and uniforms. The globals a
+/// light shader cannot read (Cs, Os, I, Ci, Oi, dPdtime: see the checker's light globals) are
+/// left empty rather than copied (a load from them would give 0), as are the fields the light
+/// does not use (`fields`, see [`LightShader::grid_fields`]); no output parameters of the
+/// surface come along.
 fn light_grid(surface: &Grid, shader_space: Mat4, fields: Option<&[&str]>) -> Grid {
     let n = surface.len();
     let wants = |f: &str| fields.is_none_or(|l| l.contains(&f));
