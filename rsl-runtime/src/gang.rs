@@ -85,12 +85,6 @@ impl<const W: usize> Mask<W> {
         self.0[l] != 0
     }
 
-    /// Turns lane `l` on or off.
-    #[inline(always)]
-    pub fn set_lane(&mut self, l: usize, on: bool) {
-        self.0[l] = Self::word(on);
-    }
-
     /// The lanes as booleans.
     pub fn to_bools(self) -> [bool; W] {
         each(|l| self.lane(l))
@@ -274,9 +268,7 @@ impl<const W: usize> Lanes<W> {
     pub fn from_fn(f: impl FnMut(usize) -> f32) -> Lanes<W> {
         Lanes(each(f))
     }
-}
 
-impl<const W: usize> Lanes<W> {
     /// The square root in every lane.
     #[inline(always)]
     pub fn sqrt(self) -> Lanes<W> {
