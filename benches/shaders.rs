@@ -10,7 +10,10 @@
 
 use std::sync::Arc;
 
-use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+use criterion::measurement::WallTime;
+use criterion::{
+    BenchmarkGroup, BenchmarkId, Criterion, Throughput, criterion_group, criterion_main,
+};
 use rsl::runtime::context::ShadeCtx;
 use rsl::runtime::glam::{Mat4, Vec3};
 use rsl::runtime::grid::{Grid, Triples};
@@ -96,6 +99,22 @@ fn stucco_ceiling() -> ceilings::stucco::Stucco {
     }
 }
 
+/// The generated code and its ceiling on an `n` x `n` grid: the two criterion benchmarks of
+/// `group` (named `name`), and their paired ratio when `RSL_PAIRED` asks for it (support/paired.rs).
+fn bench_pair(
+    group: &mut BenchmarkGroup<'_, WallTime>,
+    name: &str,
+    n: usize,
+    mut generated: impl FnMut(),
+    mut ceiling: impl FnMut(),
+) {
+    let size = format!("{n}x{n}");
+    group.throughput(Throughput::Elements((n * n) as u64));
+    group.bench_function(BenchmarkId::new("generated", &size), |b| b.iter(&mut generated));
+    group.bench_function(BenchmarkId::new("ceiling", &size), |b| b.iter(&mut ceiling));
+    paired::measure(&format!("{name}/{size}"), n * n, generated, ceiling);
+}
+
 fn bench_plastic(c: &mut Criterion) {
     let lights = lights();
     let shader = plastic::Plastic::default();
@@ -106,16 +125,10 @@ fn bench_plastic(c: &mut Criterion) {
         shader.surface(&mut g, &mut ShadeCtx::new(&SERVICES, &lights));
         ceilings::plastic::shade(&ceiling, &mut h);
         assert_agree("plastic Ci", &g.ci, &h.ci);
-        group.throughput(Throughput::Elements((n * n) as u64));
-        group.bench_function(BenchmarkId::new("generated", format!("{n}x{n}")), |b| {
-            b.iter(|| shader.surface(&mut g, &mut ShadeCtx::new(&SERVICES, &lights)))
-        });
-        group.bench_function(BenchmarkId::new("ceiling", format!("{n}x{n}")), |b| {
-            b.iter(|| ceilings::plastic::shade(&ceiling, &mut h))
-        });
-        paired::measure(
-            &format!("plastic_2lights/{n}x{n}"),
-            n * n,
+        bench_pair(
+            &mut group,
+            "plastic_2lights",
+            n,
             || shader.surface(&mut g, &mut ShadeCtx::new(&SERVICES, &lights)),
             || ceilings::plastic::shade(&ceiling, &mut h),
         );
@@ -149,16 +162,10 @@ fn bench_stucco(c: &mut Criterion) {
         assert_agree("stucco P", &g.p, &h.p);
         assert_agree("stucco N", &g.n, &h.n);
         assert_agree("stucco+plastic Ci", &g.ci, &h.ci);
-        group.throughput(Throughput::Elements((n * n) as u64));
-        group.bench_function(BenchmarkId::new("generated", format!("{n}x{n}")), |b| {
-            b.iter(|| run_generated(&mut g))
-        });
-        group.bench_function(BenchmarkId::new("ceiling", format!("{n}x{n}")), |b| {
-            b.iter(|| run_ceiling(&mut h))
-        });
-        paired::measure(
-            &format!("stucco_plastic/{n}x{n}"),
-            n * n,
+        bench_pair(
+            &mut group,
+            "stucco_plastic",
+            n,
             || run_generated(&mut g),
             || run_ceiling(&mut h),
         );
@@ -180,16 +187,10 @@ fn bench_fbm(c: &mut Criterion) {
         shader.surface(&mut g, &mut ShadeCtx::standalone());
         ceilings::fbm::shade(&ceiling, &mut h);
         assert_agree("fbm Ci", &g.ci, &h.ci);
-        group.throughput(Throughput::Elements((n * n) as u64));
-        group.bench_function(BenchmarkId::new("generated", format!("{n}x{n}")), |b| {
-            b.iter(|| shader.surface(&mut g, &mut ShadeCtx::standalone()))
-        });
-        group.bench_function(BenchmarkId::new("ceiling", format!("{n}x{n}")), |b| {
-            b.iter(|| ceilings::fbm::shade(&ceiling, &mut h))
-        });
-        paired::measure(
-            &format!("fbm_6_octaves/{n}x{n}"),
-            n * n,
+        bench_pair(
+            &mut group,
+            "fbm_6_octaves",
+            n,
             || shader.surface(&mut g, &mut ShadeCtx::standalone()),
             || ceilings::fbm::shade(&ceiling, &mut h),
         );
@@ -211,16 +212,10 @@ fn bench_mandel(c: &mut Criterion) {
         shader.surface(&mut g, &mut ShadeCtx::standalone());
         ceilings::mandel::shade(&ceiling, &mut h);
         assert_agree("mandel Ci", &g.ci, &h.ci);
-        group.throughput(Throughput::Elements((n * n) as u64));
-        group.bench_function(BenchmarkId::new("generated", format!("{n}x{n}")), |b| {
-            b.iter(|| shader.surface(&mut g, &mut ShadeCtx::standalone()))
-        });
-        group.bench_function(BenchmarkId::new("ceiling", format!("{n}x{n}")), |b| {
-            b.iter(|| ceilings::mandel::shade(&ceiling, &mut h))
-        });
-        paired::measure(
-            &format!("mandel_64/{n}x{n}"),
-            n * n,
+        bench_pair(
+            &mut group,
+            "mandel_64",
+            n,
             || shader.surface(&mut g, &mut ShadeCtx::standalone()),
             || ceilings::mandel::shade(&ceiling, &mut h),
         );
